@@ -1,0 +1,90 @@
+// The one runner loop behind both the live view and `rainslide run`: scenario, engine, outputs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/simulation.hpp"
+
+namespace rainslide::script {
+class Scenario;
+}
+namespace rainslide::exporter {
+class RunWriter;
+}
+
+namespace rainslide::app {
+
+struct RunOptions {
+  std::string scenario = "default";   // a preset name or a path to a .lua scenario
+  double until = -1;                  // [time] rain-clock horizon; < 0: the scenario's own
+  double dynamics_limit = -1;         // [time] safety horizon on the dynamics clock; < 0: auto
+  std::filesystem::path out_dir;      // empty: no files written
+  std::optional<std::uint64_t> seed;  // overrides the scenario's seed
+  std::vector<std::pair<std::string, std::string>> overrides;  // --set key=value, in order
+  double frame_interval = -1;         // [time] extended-XYZ frames every this; < 0: none
+  int quiet_stride = 10;              // write a timeseries row every this many quiet steps
+                                      // (steps with motion or triggers are always written)
+  std::filesystem::path initial_frames;  // start from the last frame of this .xyz instead
+};
+
+// A line for the viewer: script messages, errors, event notices.
+struct LogLine {
+  double rain_time = 0;
+  enum class Kind { kInfo, kScript, kEvent, kError } kind = Kind::kInfo;
+  std::string text;
+};
+
+enum class RunStatus { kRunning, kCompleted, kInterrupted, kScriptError, kNumericalError };
+
+class Runner {
+ public:
+  // Loads the scenario, applies overrides, builds the simulation and opens the output folder.
+  // Throws std::invalid_argument (bad parameter), script::ScriptError (bad script) or
+  // std::runtime_error (unwritable folder) with a message naming the culprit.
+  explicit Runner(RunOptions options);
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+
+  // One engine step plus the scenario's callbacks and the outputs. Returns false once the run
+  // is over (horizon reached, or an error: see status()). Script and numerical errors do not
+  // throw: they end or pause the run with status() and a LogLine, outputs flushed.
+  bool step();
+  // Applies a command from the UI before the next step (same path as script commands).
+  void apply(const engine::Command& command);
+  // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines.
+  void run_lua(const std::string& code);
+  void finish(RunStatus status);  // flush everything, write run.json; idempotent
+
+  [[nodiscard]] const engine::Simulation& simulation() const { return *simulation_; }
+  [[nodiscard]] const RunOptions& options() const { return options_; }
+  [[nodiscard]] double until() const { return until_; }
+  [[nodiscard]] RunStatus status() const { return status_; }
+  [[nodiscard]] bool pause_requested();  // the scenario asked to pause; clears the request
+  [[nodiscard]] const std::vector<LogLine>& log() const { return log_; }
+  [[nodiscard]] const std::string& scenario_name() const { return scenario_name_; }
+  [[nodiscard]] std::uint64_t seed() const { return simulation_->params().seed; }
+
+ private:
+  void log(LogLine::Kind kind, std::string text);
+  RunOptions options_;
+  std::string scenario_name_;
+  double until_ = 0;
+  double dynamics_limit_ = 0;
+  std::unique_ptr<engine::Simulation> simulation_;
+  std::unique_ptr<script::Scenario> scenario_;
+  std::unique_ptr<exporter::RunWriter> writer_;
+  std::vector<LogLine> log_;
+  RunStatus status_ = RunStatus::kRunning;
+  double rain_stop_time_ = -1;  // presets without a script (sim1b: 20)
+  bool pause_requested_ = false;
+};
+
+}  // namespace rainslide::app

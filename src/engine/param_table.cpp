@@ -1,0 +1,216 @@
+// The parameter table: names, kinds, units and accessors for every field of Params.
+#include "engine/param_table.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <sstream>
+#include <stdexcept>
+
+namespace rainslide::engine {
+namespace {
+
+struct Entry {
+  ParamInfo info;
+  std::function<ParamValue(const Params&)> get;
+  std::function<void(Params&, const ParamValue&)> set;
+};
+
+[[noreturn]] void wrong_type(std::string_view name, const char* expected) {
+  throw std::invalid_argument("parameter " + std::string(name) + ": expected " + expected);
+}
+
+Real as_real(std::string_view name, const ParamValue& v) {
+  if (const auto* r = std::get_if<Real>(&v)) return *r;
+  wrong_type(name, "a number");
+}
+
+Entry real(std::string_view name, Real Params::*member, std::string_view unit, std::string_view help,
+           bool runtime) {
+  return {{name, ParamKind::kReal, unit, help, runtime, {}},
+          [member](const Params& p) { return ParamValue{p.*member}; },
+          [member, name](Params& p, const ParamValue& v) { p.*member = as_real(name, v); }};
+}
+
+Entry integer(std::string_view name, int Params::*member, std::string_view help) {
+  return {{name, ParamKind::kInt, "", help, false, {}},
+          [member](const Params& p) { return ParamValue{static_cast<Real>(p.*member)}; },
+          [member, name](Params& p, const ParamValue& v) {
+            const Real r = as_real(name, v);
+            if (!(std::abs(r) < 2e9) || r != std::floor(r)) wrong_type(name, "a whole number");
+            p.*member = static_cast<int>(r);
+          }};
+}
+
+Entry boolean(std::string_view name, bool Params::*member, std::string_view help, bool runtime) {
+  return {{name, ParamKind::kBool, "", help, runtime, {}},
+          [member](const Params& p) { return ParamValue{p.*member}; },
+          [member, name](Params& p, const ParamValue& v) {
+            const auto* b = std::get_if<bool>(&v);
+            if (!b) wrong_type(name, "true or false");
+            p.*member = *b;
+          }};
+}
+
+template <class E>
+Entry choice(std::string_view name, E Params::*member, std::vector<std::string_view> names,
+             std::string_view help, bool runtime) {
+  return {{name, ParamKind::kChoice, "", help, runtime, names},
+          [member, names](const Params& p) {
+            return ParamValue{std::string(names[static_cast<std::size_t>(p.*member)])};
+          },
+          [member, names, name](Params& p, const ParamValue& v) {
+            const auto* s = std::get_if<std::string>(&v);
+            std::string list;
+            for (auto n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+            if (!s) wrong_type(name, ("one of: " + list).c_str());
+            const auto it = std::find(names.begin(), names.end(), *s);
+            if (it == names.end())
+              throw std::invalid_argument("parameter " + std::string(name) + ": unknown value '" +
+                                          *s + "' (one of: " + list + ")");
+            p.*member = static_cast<E>(it - names.begin());
+          }};
+}
+
+const std::vector<Entry>& entries() {
+  static const std::vector<Entry> table = [] {
+    std::vector<Entry> t;
+    t.push_back(integer("grid_nx", &Params::grid_nx, "particles along the slope in the initial grid"));
+    t.push_back(integer("grid_ny", &Params::grid_ny, "particles across the slope in the initial grid"));
+    t.push_back(real("grid_spacing", &Params::grid_spacing, "length", "initial lattice spacing", false));
+    t.push_back(real("slope_length", &Params::slope_length, "length", "domain extent downslope (x)", false));
+    t.push_back(real("slope_width", &Params::slope_width, "length", "domain extent across (y)", false));
+    t.push_back(real("toe", &Params::toe, "length", "x of the toe line, flat runout beyond; < 0: none", true));
+    t.push_back(choice("lateral", &Params::lateral, {"open", "wall", "periodic"}, "lateral edges", false));
+    t.push_back(choice("downslope", &Params::downslope, {"open", "periodic"}, "lower edge: particles leave (open) or wrap", false));
+    t.push_back(real("radius", &Params::radius, "length", "particle radius r (Table 1)", false));
+    t.push_back(real("mass", &Params::mass, "mass", "dry particle mass m (Table 1)", false));
+    t.push_back(real("gravity", &Params::gravity, "length/time^2", "acceleration of gravity g", true));
+    t.push_back(real("slope_angle", &Params::slope_angle, "deg", "slope alpha (Eq. 4)", true));
+    t.push_back(choice("potential", &Params::potential, {"lj12-6", "lj2-1"}, "pair potential (Eq. 6)", false));
+    t.push_back(real("epsilon", &Params::epsilon, "force*length", "interaction strength eps (Eq. 6)", true));
+    t.push_back(real("sigma", &Params::sigma, "length", "interaction length; 0: minimum at 2r", false));
+    t.push_back(real("cutoff", &Params::cutoff, "length", "truncation radius = cell side L", false));
+    t.push_back(boolean("shift_potential", &Params::shift_potential, "shift V so V(L) = 0", false));
+    t.push_back(real("static_friction_dry", &Params::static_friction_dry, "", "mu_s^(0), dry (Eq. 9)", true));
+    t.push_back(real("static_friction_wet", &Params::static_friction_wet, "", "mu_s^(inf), wet (Eq. 9)", true));
+    t.push_back(real("dynamic_friction_dry", &Params::dynamic_friction_dry, "", "mu_d^(0), dry", true));
+    t.push_back(real("dynamic_friction_wet", &Params::dynamic_friction_wet, "", "mu_d^(inf), wet", true));
+    t.push_back(real("lubrication_rate", &Params::lubrication_rate, "1/time", "w0 of Eq. 9", true));
+    t.push_back(choice("lubrication", &Params::lubrication, {"rain", "time"}, "what drives Eq. 9", true));
+    t.push_back(real("friction_spread", &Params::friction_spread, "", "relative spread of the quenched friction factor", false));
+    t.push_back(real("cohesion", &Params::cohesion, "force", "c' base value (Table 1)", false));
+    t.push_back(real("cohesion_noise", &Params::cohesion_noise, "force", "amplitude of c' disorder", false));
+    t.push_back(real("surface_cell", &Params::surface_cell, "length", "resolution of the surface fields", false));
+    t.push_back(choice("rain_mode", &Params::rain_mode, {"multiplicative", "additive"}, "how rain adds water (Eq. 5)", true));
+    t.push_back(real("rain_intensity", &Params::rain_intensity, "", "rain intensity I; 0 = dry", true));
+    t.push_back(real("rain_rate", &Params::rain_rate, "1/time", "multiplicative intake: u in [0, rain_rate)", true));
+    t.push_back(real("rain_mass_rate", &Params::rain_mass_rate, "mass/time", "additive intake: u in [0, rain_mass_rate)", true));
+    t.push_back(real("velocity_threshold", &Params::velocity_threshold, "length/time", "speed below which a particle may stop (Eq. 2)", true));
+    t.push_back(real("dt", &Params::dt, "time", "rain / output step", false));
+    t.push_back(real("max_displacement", &Params::max_displacement, "sigma", "largest move per sub-step", true));
+    t.push_back(integer("max_substeps", &Params::max_substeps, "sub-steps per step before failing"));
+    t.push_back(boolean("time_scale_separation", &Params::time_scale_separation, "rain clock stops while anything slides", true));
+    t.push_back({{"seed", ParamKind::kSeed, "", "seed of every random field and the rain", false, {}},
+                 [](const Params& p) { return ParamValue{static_cast<Real>(p.seed)}; },
+                 [](Params& p, const ParamValue& v) {
+                   const Real r = as_real("seed", v);
+                   if (!(r >= 0 && r < 9007199254740992.0) || r != std::floor(r))
+                     wrong_type("seed", "a whole number in [0, 2^53)");
+                   p.seed = static_cast<std::uint64_t>(r);
+                 }});
+    return t;
+  }();
+  return table;
+}
+
+const Entry& entry(std::string_view name) {
+  for (const auto& e : entries())
+    if (e.info.name == name) return e;
+  throw std::invalid_argument("unknown parameter '" + std::string(name) + "' (did you mean '" +
+                              nearest_param(name) + "'?)");
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::span<const ParamInfo> param_table() {
+  static const std::vector<ParamInfo> infos = [] {
+    std::vector<ParamInfo> v;
+    for (const auto& e : entries()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+const ParamInfo* find_param(std::string_view name) {
+  for (const auto& info : param_table())
+    if (info.name == name) return &info;
+  return nullptr;
+}
+
+std::string nearest_param(std::string_view name) {
+  std::string best;
+  std::size_t best_distance = static_cast<std::size_t>(-1);
+  for (const auto& info : param_table()) {
+    const std::size_t d = edit_distance(name, info.name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = info.name;
+    }
+  }
+  return best;
+}
+
+void set_param(Params& params, std::string_view name, const ParamValue& value) {
+  entry(name).set(params, value);
+}
+
+ParamValue get_param(const Params& params, std::string_view name) { return entry(name).get(params); }
+
+void set_param_from_string(Params& params, std::string_view name, std::string_view text) {
+  const Entry& e = entry(name);
+  switch (e.info.kind) {
+    case ParamKind::kBool:
+      if (text == "true" || text == "1" || text == "on") return e.set(params, true);
+      if (text == "false" || text == "0" || text == "off") return e.set(params, false);
+      wrong_type(name, "true or false");
+    case ParamKind::kChoice:
+      return e.set(params, std::string(text));
+    default: {
+      Real value = 0;
+      const auto* end = text.data() + text.size();
+      const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+      if (ec != std::errc() || ptr != end)
+        throw std::invalid_argument("parameter " + std::string(name) + ": '" + std::string(text) +
+                                    "' is not a number");
+      return e.set(params, value);
+    }
+  }
+}
+
+std::string param_to_string(const ParamValue& value) {
+  if (const auto* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
+  if (const auto* s = std::get_if<std::string>(&value)) return *s;
+  std::ostringstream out;
+  out.precision(17);
+  out << std::get<Real>(value);
+  return out.str();
+}
+
+}  // namespace rainslide::engine

@@ -1,0 +1,112 @@
+// Parameter validation (the one place) and the Table 1 presets.
+#include "engine/params.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace rainslide::engine {
+namespace {
+
+template <class T>
+void require(bool ok, const char* name, const char* rule, T value) {
+  if (ok) return;
+  std::ostringstream message;
+  message << "parameter " << name << " = " << value << ": " << rule;
+  throw std::invalid_argument(message.str());
+}
+
+// Written as !(x >= lo) etc. so that NaN fails every check.
+void positive(Real x, const char* name) { require(x > 0 && std::isfinite(x), name, "must be a finite number > 0", x); }
+void non_negative(Real x, const char* name) {
+  require(x >= 0 && std::isfinite(x), name, "must be a finite number >= 0", x);
+}
+
+}  // namespace
+
+void validate(const Params& p) {
+  require(p.grid_nx >= 1, "grid_nx", "must be >= 1", p.grid_nx);
+  require(p.grid_ny >= 1, "grid_ny", "must be >= 1", p.grid_ny);
+  positive(p.grid_spacing, "grid_spacing");
+  positive(p.slope_length, "slope_length");
+  positive(p.slope_width, "slope_width");
+  require(p.grid_nx * p.grid_spacing <= p.slope_length * (1 + 1e-12), "slope_length",
+          "must hold the initial grid (grid_nx * grid_spacing)", p.slope_length);
+  require(p.grid_ny * p.grid_spacing <= p.slope_width * (1 + 1e-12), "slope_width",
+          "must hold the initial grid (grid_ny * grid_spacing)", p.slope_width);
+  require(std::isfinite(p.toe) && p.toe < p.slope_length, "toe",
+          "must be finite and below slope_length (negative: no runout zone)", p.toe);
+  positive(p.radius, "radius");
+  positive(p.mass, "mass");
+  non_negative(p.gravity, "gravity");
+  require(p.slope_angle >= 0 && p.slope_angle < 90, "slope_angle", "must be in [0, 90) degrees",
+          p.slope_angle);
+  non_negative(p.epsilon, "epsilon");
+  non_negative(p.sigma, "sigma");
+  positive(p.cutoff, "cutoff");
+  require(p.slope_length >= p.cutoff, "slope_length", "must be at least the cutoff", p.slope_length);
+  require(p.slope_width >= p.cutoff, "slope_width", "must be at least the cutoff", p.slope_width);
+  if (p.lateral == LateralBoundary::kPeriodic)
+    require(p.slope_width >= 3 * p.cutoff, "slope_width", "must be >= 3 cutoffs when periodic",
+            p.slope_width);
+  if (p.downslope == DownslopeBoundary::kPeriodic)
+    require(p.slope_length >= 3 * p.cutoff, "slope_length", "must be >= 3 cutoffs when periodic",
+            p.slope_length);
+  non_negative(p.static_friction_dry, "static_friction_dry");
+  non_negative(p.static_friction_wet, "static_friction_wet");
+  non_negative(p.dynamic_friction_dry, "dynamic_friction_dry");
+  non_negative(p.dynamic_friction_wet, "dynamic_friction_wet");
+  require(p.static_friction_wet <= p.static_friction_dry, "static_friction_wet",
+          "rain lubricates (Eq. 9): must not exceed static_friction_dry", p.static_friction_wet);
+  require(p.dynamic_friction_wet <= p.dynamic_friction_dry, "dynamic_friction_wet",
+          "rain lubricates (Eq. 9): must not exceed dynamic_friction_dry", p.dynamic_friction_wet);
+  require(p.dynamic_friction_dry <= p.static_friction_dry, "dynamic_friction_dry",
+          "must not exceed static_friction_dry", p.dynamic_friction_dry);
+  require(p.dynamic_friction_wet <= p.static_friction_wet, "dynamic_friction_wet",
+          "must not exceed static_friction_wet", p.dynamic_friction_wet);
+  non_negative(p.lubrication_rate, "lubrication_rate");
+  require(p.friction_spread >= 0 && p.friction_spread < 1, "friction_spread", "must be in [0, 1)",
+          p.friction_spread);
+  non_negative(p.cohesion, "cohesion");
+  non_negative(p.cohesion_noise, "cohesion_noise");
+  positive(p.surface_cell, "surface_cell");
+  non_negative(p.rain_intensity, "rain_intensity");
+  non_negative(p.rain_rate, "rain_rate");
+  non_negative(p.rain_mass_rate, "rain_mass_rate");
+  non_negative(p.velocity_threshold, "velocity_threshold");
+  positive(p.dt, "dt");
+  positive(p.max_displacement, "max_displacement");
+  require(p.max_substeps >= 1, "max_substeps", "must be >= 1", p.max_substeps);
+}
+
+Real effective_sigma(const Params& p) {
+  if (p.sigma > 0) return p.sigma;
+  // The minimum of 4 eps [(s/R)^2n - (s/R)^n] lies at R = 2^(1/n) sigma; put it at contact 2r.
+  const Real n = p.potential == Potential::kLennardJones12_6 ? 6 : 1;
+  return 2 * p.radius / std::pow(2.0, 1 / n);
+}
+
+std::vector<std::string> preset_names() { return {"default", "sim1", "sim1b", "sim2", "sim3"}; }
+
+Params preset(std::string_view name) {
+  Params p;  // the defaults are Simulation 1 of Table 1
+  if (name == "default" || name == "sim1" || name == "sim1b") return p;
+  if (name == "sim2") {
+    p.cohesion = 1.0;  // c' = 1 + eps
+    return p;
+  }
+  if (name == "sim3") {
+    p.static_friction_dry = 0.85;
+    p.static_friction_wet = 0.4;
+    p.dynamic_friction_dry = 0.35;
+    p.dynamic_friction_wet = 0.14;
+    return p;
+  }
+  std::string known;
+  for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown preset '" + std::string(name) + "' (known: " + known + ")");
+}
+
+Real preset_rain_stop_time(std::string_view name) { return name == "sim1b" ? 20.0 : -1.0; }
+
+}  // namespace rainslide::engine

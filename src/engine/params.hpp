@@ -1,0 +1,103 @@
+// Parameters of the particle landslide model: one plain struct, validated once, up front.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rainslide::engine {
+
+using Real = double;
+
+// Pair potential V(R) = 4 eps [(sigma/R)^(2n) - (sigma/R)^n]  (Eq. 6 read with sigma/R, see
+// docs/model.md). n = 6 is Lennard-Jones 12-6, n = 1 the "2-1" form.
+enum class Potential { kLennardJones12_6, kLennardJones2_1 };
+// How rain adds water (Eq. 5): multiplicative M <- M (1 + I u dt), additive w <- w + I u dt.
+enum class RainMode { kMultiplicative, kAdditive };
+// What drives the lubrication of Eq. 9: the rain received (wetting clock) or the literal time.
+enum class Lubrication { kRainDriven, kTimeDriven };
+// What happens at the lateral edges y = 0 and y = width.
+enum class LateralBoundary { kOpen, kWall, kPeriodic };
+// What happens at the upper (x = 0) and lower (x = length) edges.
+// kOpenBelow: wall above, particles crossing x = length leave the slope (runout).
+// kPeriodic: both ends periodic (benchmarks, gases); nothing ever leaves.
+enum class DownslopeBoundary { kOpenBelow, kPeriodic };
+
+// All lengths in the paper's unit (grid spacing = 1), masses in its mass unit, time in its time
+// unit (dt = 0.01 is one rain step), forces in mass * length / time^2. Angles in degrees.
+struct Params {
+  // --- geometry and initial grid (Fig. 1) ---
+  int grid_nx = 50;                 // particles along the slope (x, downslope)
+  int grid_ny = 50;                 // particles across the slope (y)
+  Real grid_spacing = 1.0;          // [length] lattice spacing of the initial grid
+  Real slope_length = 100.0;        // [length] domain extent in x; the grid starts at x = 0
+  Real slope_width = 50.0;          // [length] domain extent in y
+  Real toe = -1.0;                  // [length] x of the toe line; beyond it the ground is flat
+                                    // (alpha = 0, runout zone). < 0: no runout zone
+  LateralBoundary lateral = LateralBoundary::kOpen;
+  DownslopeBoundary downslope = DownslopeBoundary::kOpenBelow;
+
+  // --- particles ---
+  Real radius = 0.5;                // [length] r, Table 1
+  Real mass = 1e-4;                 // [mass] dry mass m, Table 1
+
+  // --- gravity (Eq. 4) ---
+  Real gravity = 9.81;              // [length/time^2] g
+  Real slope_angle = 45.0;          // [deg] alpha; the paper does not state it (our choice)
+
+  // --- interaction (Eqs. 6-7) ---
+  Potential potential = Potential::kLennardJones12_6;
+  Real epsilon = 1e-3;              // [force*length] eps; not stated in the paper (our choice)
+  Real sigma = 0.0;                 // [length] 0: chosen so the minimum sits at 2r
+  Real cutoff = 1.0;                // [length] truncation radius = cell side L (Fig. 2)
+  bool shift_potential = false;     // V(R) - V(L): the paper does not shift
+
+  // --- friction and lubrication (Eqs. 8, 9, 11) ---
+  Real static_friction_dry = 1.15;  // mu_s^(0)
+  Real static_friction_wet = 0.7;   // mu_s^(inf)
+  Real dynamic_friction_dry = 0.65; // mu_d^(0)
+  Real dynamic_friction_wet = 0.34; // mu_d^(inf)
+  Real lubrication_rate = 0.01;     // [1/time] w0 of Eq. 9 (our choice)
+  Lubrication lubrication = Lubrication::kRainDriven;
+  Real friction_spread = 0.1;       // relative half-width of the quenched friction factor field:
+                                    // factor uniform in [1 - s, 1 + s], per surface cell
+
+  // --- cohesion (Eq. 1, 2): c' = cohesion + cohesion_noise * u, u uniform in [0, 1) ---
+  Real cohesion = 0.01;             // [force] c', Table 1
+  Real cohesion_noise = 0.01;       // [force] amplitude of the quenched epsilon of Table 1
+  Real surface_cell = 1.0;          // [length] resolution of the quenched surface fields
+
+  // --- rain (Eq. 5) ---
+  RainMode rain_mode = RainMode::kMultiplicative;
+  Real rain_intensity = 1.0;        // I, dimensionless; 0 = no rain
+  Real rain_rate = 1e-2;            // [1/time] multiplicative: u uniform in [0, rain_rate);
+                                    // 1e-2 per time = the paper's 1e-4 per step of 0.01
+  Real rain_mass_rate = 1e-4;       // [mass/time] additive: u uniform in [0, rain_mass_rate)
+
+  // --- trigger (Eq. 2) ---
+  Real velocity_threshold = 1e-3;   // [length/time] below it a particle may stop
+
+  // --- time ---
+  Real dt = 0.01;                   // [time] rain/output step (Sec. 3)
+  Real max_displacement = 0.05;     // sub-step so no particle moves more than this * sigma
+  int max_substeps = 100000;        // beyond this the step fails with a clear message
+  bool time_scale_separation = true; // rain clock stands still while anything slides (Sec. 3.1)
+
+  std::uint64_t seed = 1;
+};
+
+// Throws std::invalid_argument naming the first offending parameter.
+void validate(const Params& params);
+
+// sigma actually used: params.sigma, or the value that puts the potential minimum at 2r.
+Real effective_sigma(const Params& params);
+
+// Table 1 presets: "sim1", "sim1b", "sim2", "sim3", plus "default" (= sim1).
+// Throws std::invalid_argument for an unknown name, listing the known ones.
+Params preset(std::string_view name);
+std::vector<std::string> preset_names();
+// The rain stop time of a preset (sim1b: 20), or < 0 when the rain never stops.
+Real preset_rain_stop_time(std::string_view name);
+
+}  // namespace rainslide::engine

@@ -1,0 +1,121 @@
+// The particle model advanced in time: rain, lubrication, forces, Mohr-Coulomb trigger, Verlet.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "engine/cell_list.hpp"
+#include "engine/observables.hpp"
+#include "engine/param_table.hpp"
+#include "engine/params.hpp"
+#include "engine/particles.hpp"
+#include "engine/rng.hpp"
+#include "engine/surface.hpp"
+
+namespace rainslide::engine {
+
+// The step could not be integrated (a particle would need more than max_substeps sub-steps, or
+// a value became non-finite). Observables, events and triggers of the steps before stay valid;
+// the particle state is that of the failure point, and further step() calls throw again.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The commands a script or the UI may send between steps.
+struct SetParam {
+  std::string name;
+  ParamValue value;
+};
+struct SetRainIntensity {
+  Real intensity;
+};
+struct PaintSurface {
+  SurfaceField field;
+  Eigen::Array<Real, Eigen::Dynamic, Eigen::Dynamic> values;  // same shape as the field
+};
+using Command = std::variant<SetParam, SetRainIntensity, PaintSurface>;
+
+class Simulation {
+ public:
+  // Starts from the regular grid of Fig. 1 (params.grid_nx x grid_ny, spacing grid_spacing,
+  // first particle at (spacing/2, spacing/2)). Validates params; throws std::invalid_argument.
+  explicit Simulation(const Params& params);
+  // Starts from given particles (e.g. read from a frames file); their arrays must have equal
+  // sizes and positions inside the domain.
+  Simulation(const Params& params, const Particles& initial);
+
+  // Advances by params().dt. Throws NumericalError if it cannot.
+  void step();
+
+  // Applies a command; parameter changes are validated and only "runtime" parameters may change
+  // (std::invalid_argument otherwise, state unchanged).
+  void apply(const Command& command);
+
+  [[nodiscard]] const Params& params() const { return params_; }
+  [[nodiscard]] const Particles& particles() const { return particles_; }
+  [[nodiscard]] const Surface& surface() const { return surface_; }
+  [[nodiscard]] const Observables& observables() const { return observables_; }
+  [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
+  [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return triggers_; }
+
+  // Eq. 9 coefficients at the current wetting, before the local friction factor.
+  [[nodiscard]] Real static_friction() const;
+  [[nodiscard]] Real dynamic_friction() const;
+  // Local values under particle i (Eq. 9 times the quenched factor; the cohesion field).
+  [[nodiscard]] Real static_friction_at(int i) const;
+  [[nodiscard]] Real dynamic_friction_at(int i) const;
+  [[nodiscard]] Real cohesion_at(int i) const;
+  // Resisting over active force, (F^(s) + c') / |F^(a)| (Eqs. 2, 3, 8); > 1 holds, < 1 slides.
+  // +inf when no active force acts.
+  [[nodiscard]] Real factor_of_safety(int i) const;
+  // Total pair potential energy of the particles on the slope (Eq. 6, truncated as configured).
+  [[nodiscard]] Real potential_energy() const;
+  [[nodiscard]] PairPotential pair_potential() const;
+  [[nodiscard]] Domain domain() const;
+
+ private:
+  void initialise();
+  void rain_and_check(bool rain, bool check);
+  void integrate(Real duration);
+  [[nodiscard]] Real substep_limit() const;
+  void kick(Real half_step);
+  void drift(Real step);
+  void compute_forces();
+  void update_status();
+  [[nodiscard]] Real static_threshold(int i, Real total_mass) const;
+  [[nodiscard]] Real active_force_squared(int i, Real total_mass) const;
+  void try_trigger(int i);
+  void record_trigger(int i);
+  void leave(int i);
+  void apply_boundaries(int i);
+  void update_surface_index(int i);
+  void finish_step();
+  [[nodiscard]] bool in_runout(int i) const;
+
+  Params params_;
+  Particles particles_;
+  Surface surface_;
+  CellList cells_;
+  Rng rain_rng_;
+  Observables observables_;
+  std::vector<EventRecord> events_;
+  std::vector<TriggerRecord> triggers_;
+  // Derived from params_ once per change (the hot loops read these).
+  struct Derived {
+    Real sigma = 0, g_sin = 0, g_cos = 0, static_friction = 0, dynamic_friction = 0;
+  } derived_;
+  void derive();
+  std::vector<int> surface_index_;  // per particle, flat index of its surface cell
+  Real mean_friction_factor_ = 1;    // over particles on the slope; refreshed after motion
+  Real elapsed_in_step_ = 0;  // [time] sub-step time already integrated in the current step
+  int moving_count_ = 0;
+  int left_count_ = 0;
+  bool forces_valid_ = false;
+  bool failed_ = false;
+};
+
+}  // namespace rainslide::engine
