@@ -55,7 +55,14 @@ Real PairPotential::energy(Real r2) const {
 }
 
 Real PairPotential::force_over_r(Real r2) const {
-  return with_kernel(*this, [r2](const auto& k) { return k.force_over_r(r2); });
+  // No shift needed for forces: evaluate directly rather than through with_kernel.
+  if (kind == Potential::kLennardJones12_6) {
+    const Real s2 = sigma * sigma / r2;
+    const Real s6 = s2 * s2 * s2;
+    return 24 * epsilon * (2 * s6 * s6 - s6) / r2;
+  }
+  const Real s = sigma / std::sqrt(r2);
+  return 4 * epsilon * (2 * s * s - s) / r2;
 }
 
 void CellList::build(const Particles& particles, const Domain& domain, Real cutoff) {

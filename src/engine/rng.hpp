@@ -40,6 +40,17 @@ class Rng {
   std::uint64_t state_[4]{};
 };
 
+// Counter-based uniform in [0, 1): a pure function of (key, counter), so the draw of particle i at
+// rain step k does not depend on the order particles are visited, and loops over particles
+// carry no dependency through a generator state.
+inline double counter_uniform(std::uint64_t key, std::uint64_t counter) {
+  std::uint64_t z = key + counter * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
 // Stream numbers: one generator per stochastic source (ARCHITECTURE.md "Determinism").
 inline constexpr std::uint64_t kRainStream = 1;
 inline constexpr std::uint64_t kSurfaceStream = 2;

@@ -58,16 +58,19 @@ Simulation::Simulation(const Params& params, const Particles& initial)
 void Simulation::initialise() {
   derive();
   surface_ = make_surface(params_, params_.seed);
-  rain_rng_ = Rng(params_.seed, kRainStream);
+  rain_key_ = Rng(params_.seed, kRainStream).next();
   const int n = particles_.size();
-  surface_index_.assign(static_cast<std::size_t>(n), 0);
-  moving_count_ = left_count_ = 0;
+  for (RealArray* a : {&factor_, &cohesion_, &g_sin_, &g_cos_, &rest_fx_, &rest_fy_})
+    a->setZero(n);
+  perturbed_flag_.assign(static_cast<std::size_t>(n), 0);
+  movers_.clear();
+  left_count_ = 0;
   for (int i = 0; i < n; ++i) {
-    update_surface_index(i);
-    if (particles_.status[i] == ParticleStatus::kMoving) ++moving_count_;
+    refresh_local(i);
+    if (particles_.status[i] == ParticleStatus::kMoving) movers_.push_back(i);
     if (particles_.status[i] == ParticleStatus::kLeft) ++left_count_;
   }
-  compute_forces();
+  rebuild_forces();
   finish_step();
 }
 
@@ -81,12 +84,21 @@ void Simulation::derive() {
       params_.static_friction_dry, params_.static_friction_wet, params_.lubrication_rate, wetting);
   derived_.dynamic_friction = lubricated_friction(
       params_.dynamic_friction_dry, params_.dynamic_friction_wet, params_.lubrication_rate, wetting);
+  potential_ = {params_.potential, params_.epsilon, derived_.sigma, params_.cutoff,
+                params_.shift_potential};
 }
 
-PairPotential Simulation::pair_potential() const {
-  return {params_.potential, params_.epsilon, derived_.sigma, params_.cutoff,
-          params_.shift_potential};
+// What the surface and the slope give under particle i: beyond the toe the ground is flat.
+void Simulation::refresh_local(int i) {
+  const int c = surface_.cell_x(particles_.x[i]) * surface_.ny() + surface_.cell_y(particles_.y[i]);
+  factor_[i] = surface_.friction_factor.data()[c];
+  cohesion_[i] = surface_.cohesion.data()[c];
+  const bool flat = params_.toe >= 0 && particles_.x[i] > params_.toe;
+  g_sin_[i] = flat ? 0 : derived_.g_sin;
+  g_cos_[i] = flat ? params_.gravity : derived_.g_cos;
 }
+
+PairPotential Simulation::pair_potential() const { return potential_; }
 
 Domain Simulation::domain() const {
   return {params_.slope_length, params_.slope_width,
@@ -94,47 +106,113 @@ Domain Simulation::domain() const {
           params_.lateral == LateralBoundary::kPeriodic};
 }
 
-void Simulation::compute_forces() {
-  cells_.compute_forces(particles_, pair_potential(), domain(), false);
-  forces_valid_ = true;
-}
-
 Real Simulation::potential_energy() const {
   Particles copy = particles_;
   CellList cells;
-  return cells.compute_forces(copy, pair_potential(), domain(), true);
+  return cells.compute_forces(copy, potential_, domain(), true);
 }
 
-bool Simulation::in_runout(int i) const {
-  return params_.toe >= 0 && particles_.x[i] > params_.toe;
+// From scratch: the grid, every resting particle's rest force, then the moving contributions.
+void Simulation::rebuild_forces() {
+  const int n = particles_.size();
+  grid_.reset(domain(), params_.cutoff, n);
+  for (int i = 0; i < n; ++i)
+    if (particles_.status[i] != ParticleStatus::kLeft) grid_.insert(i, particles_.x[i], particles_.y[i]);
+  for (int i = 0; i < n; ++i)
+    if (particles_.status[i] == ParticleStatus::kResting) recompute_rest_force(i);
+  all_perturbed_ = true;
+  compute_forces_sparse();
+  if (movers_.empty()) restore_perturbed();
+  forces_valid_ = true;
 }
 
-void Simulation::update_surface_index(int i) {
-  surface_index_[i] =
-      surface_.cell_x(particles_.x[i]) * surface_.ny() + surface_.cell_y(particles_.y[i]);
+void Simulation::recompute_rest_force(int i) {
+  Real fx = 0, fy = 0;
+  grid_.for_each_neighbour(i, particles_.x[i], particles_.y[i], particles_.x, particles_.y,
+                           [&](int j, Real dx, Real dy, Real r2) {
+                             if (particles_.status[j] != ParticleStatus::kResting) return;
+                             const Real f = potential_.force_over_r(r2);
+                             fx -= f * dx;
+                             fy -= f * dy;
+                           });
+  rest_fx_[i] = fx;
+  rest_fy_[i] = fy;
+}
+
+void Simulation::mark_perturbed(int i) {
+  if (perturbed_flag_[i]) return;
+  perturbed_flag_[i] = 1;
+  perturbed_.push_back(i);
+}
+
+// Resting particles go back to their rest force (invariant: unperturbed => force = rest force).
+void Simulation::restore_perturbed() {
+  if (all_perturbed_) {
+    for (int i = 0; i < particles_.size(); ++i) {
+      if (particles_.status[i] != ParticleStatus::kResting) continue;
+      particles_.fx[i] = rest_fx_[i];
+      particles_.fy[i] = rest_fy_[i];
+    }
+    all_perturbed_ = false;
+  } else {
+    for (int i : perturbed_) {
+      if (particles_.status[i] != ParticleStatus::kResting) continue;
+      particles_.fx[i] = rest_fx_[i];
+      particles_.fy[i] = rest_fy_[i];
+    }
+  }
+  for (int i : perturbed_) perturbed_flag_[i] = 0;
+  perturbed_.clear();
+}
+
+// Forces at the current positions, Eqs. 6-7, for pairs that involve a moving particle.
+void Simulation::compute_forces_sparse() {
+  restore_perturbed();
+  for (int i : movers_) particles_.fx[i] = particles_.fy[i] = 0;
+  for (int i : movers_) {
+    Real fx = 0, fy = 0;
+    grid_.for_each_neighbour(i, particles_.x[i], particles_.y[i], particles_.x, particles_.y,
+                             [&](int j, Real dx, Real dy, Real r2) {
+                               const bool resting = particles_.status[j] == ParticleStatus::kResting;
+                               if (!resting && j < i) return;  // that pair was done from j
+                               const Real f = potential_.force_over_r(r2);
+                               fx -= f * dx;
+                               fy -= f * dy;
+                               particles_.fx[j] += f * dx;
+                               particles_.fy[j] += f * dy;
+                               if (resting) mark_perturbed(j);
+                             });
+    particles_.fx[i] += fx;
+    particles_.fy[i] += fy;
+  }
+}
+
+void Simulation::compute_forces() {
+  // Many movers: one half-shell pass over all pairs beats neighbourhood queries.
+  if (movers_.size() * 8 > static_cast<std::size_t>(particles_.size() - left_count_)) {
+    cells_.compute_forces(particles_, potential_, domain(), false);
+    for (int i : perturbed_) perturbed_flag_[i] = 0;
+    perturbed_.clear();
+    all_perturbed_ = true;
+  } else {
+    compute_forces_sparse();
+  }
 }
 
 Real Simulation::static_friction() const { return derived_.static_friction; }
 Real Simulation::dynamic_friction() const { return derived_.dynamic_friction; }
-
-Real Simulation::static_friction_at(int i) const {
-  return derived_.static_friction * surface_.friction_factor.data()[surface_index_[i]];
-}
-Real Simulation::dynamic_friction_at(int i) const {
-  return derived_.dynamic_friction * surface_.friction_factor.data()[surface_index_[i]];
-}
-Real Simulation::cohesion_at(int i) const { return surface_.cohesion.data()[surface_index_[i]]; }
+Real Simulation::static_friction_at(int i) const { return derived_.static_friction * factor_[i]; }
+Real Simulation::dynamic_friction_at(int i) const { return derived_.dynamic_friction * factor_[i]; }
+Real Simulation::cohesion_at(int i) const { return cohesion_[i]; }
 
 // Eq. 8 plus cohesion: F^(s) + c' = mu_s (m + w) g cos(alpha) + c'.
 Real Simulation::static_threshold(int i, Real total_mass) const {
-  const Real g_cos = in_runout(i) ? params_.gravity : derived_.g_cos;
-  return static_friction_at(i) * total_mass * g_cos + cohesion_at(i);
+  return derived_.static_friction * factor_[i] * total_mass * g_cos_[i] + cohesion_[i];
 }
 
 // |F^(a)|^2 with F^(a) = F^(g) + F^(i) (Eqs. 3, 4).
 Real Simulation::active_force_squared(int i, Real total_mass) const {
-  const Real g_sin = in_runout(i) ? 0 : derived_.g_sin;
-  const Real ax = total_mass * g_sin + particles_.fx[i];
+  const Real ax = total_mass * g_sin_[i] + particles_.fx[i];
   const Real ay = particles_.fy[i];
   return ax * ax + ay * ay;
 }
@@ -163,45 +241,66 @@ void Simulation::record_trigger(int i) {
     particles_.last_event[i] = event.id;
     ++event.particles;
   }
-  triggers_.push_back({observables_.rain_time, observables_.dynamics_time + elapsed_in_step_, i, event.id,
-                       particles_.x[i], particles_.y[i]});
+  triggers_.push_back({observables_.rain_time, observables_.dynamics_time + elapsed_in_step_, i,
+                       event.id, particles_.x[i], particles_.y[i]});
   ++observables_.triggered;
 }
 
 // Eq. 2: a resting particle starts to move when |F^(a)| > F^(s) + c'.
-void Simulation::try_trigger(int i) {
+bool Simulation::try_trigger(int i) {
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
   const Real threshold = static_threshold(i, total_mass);
-  if (active_force_squared(i, total_mass) <= threshold * threshold) return;
+  if (active_force_squared(i, total_mass) <= threshold * threshold) return false;
   particles_.status[i] = ParticleStatus::kMoving;
-  ++moving_count_;
+  changed_.push_back(i);
   record_trigger(i);
+  return true;
 }
 
 void Simulation::rain_and_check(bool rain, bool check) {
   const int n = particles_.size();
   const Real intensity = params_.rain_intensity;
   rain = rain && intensity > 0;
-  // Eq. 5 with a per-particle, per-step random intake sigma_i = I u (docs/model.md).
+  // Eq. 5 with a random intake per particle and step, sigma_i = I u (docs/model.md).
   const bool multiplicative = params_.rain_mode == RainMode::kMultiplicative;
-  const Real scale = intensity * params_.dt *
-                     (multiplicative ? params_.rain_rate : params_.rain_mass_rate);
+  const Real scale =
+      intensity * params_.dt * (multiplicative ? params_.rain_rate : params_.rain_mass_rate);
+  const Real mu_s = derived_.static_friction;
+  Real* water = particles_.water.data();
+  const Real* dry = particles_.dry_mass.data();
+  const Real* fx = particles_.fx.data();
+  const Real* fy = particles_.fy.data();
+  const ParticleStatus* status = particles_.status.data();
+  const Real* factor = factor_.data();
+  const Real* cohesion = cohesion_.data();
+  const Real* g_sin = g_sin_.data();
+  const Real* g_cos = g_cos_.data();
+  const std::uint64_t counter0 = static_cast<std::uint64_t>(rain_steps_) << 32;
+  if (rain) ++rain_steps_;
+  changed_.clear();
+  Real water_sum = 0;
   for (int i = 0; i < n; ++i) {
-    const ParticleStatus status = particles_.status[i];
-    if (status == ParticleStatus::kLeft) continue;
+    if (status[i] == ParticleStatus::kLeft) continue;
     if (rain) {
-      const Real u = rain_rng_.uniform();
-      const Real mass = multiplicative ? particles_.dry_mass[i] + particles_.water[i] : 1;
-      particles_.water[i] += mass * scale * u;
+      const Real u = counter_uniform(rain_key_, counter0 + static_cast<std::uint64_t>(i));
+      water[i] += (multiplicative ? dry[i] + water[i] : Real{1}) * scale * u;
     }
-    if (check && status == ParticleStatus::kResting) try_trigger(i);
+    water_sum += water[i];
+    if (!check || status[i] != ParticleStatus::kResting) continue;
+    // try_trigger inlined for the quiet steps, which dominate a run.
+    const Real total_mass = dry[i] + water[i];
+    const Real threshold = mu_s * factor[i] * total_mass * g_cos[i] + cohesion[i];
+    const Real ax = total_mass * g_sin[i] + fx[i];
+    if (ax * ax + fy[i] * fy[i] > threshold * threshold) try_trigger(i);
   }
+  water_sum_ = water_sum;
+  if (!changed_.empty()) update_status(false);
 }
 
 void Simulation::step() {
   if (failed_) throw NumericalError("the simulation failed earlier; restart it");
-  if (!forces_valid_) compute_forces();
-  const bool anything_moving = moving_count_ > 0;
+  if (!forces_valid_) rebuild_forces();
+  const bool anything_moving = !movers_.empty();
   // Sec. 3.1: with time-scale separation, sliding is instantaneous on the rain clock.
   const bool rain_acts = !(params_.time_scale_separation && anything_moving);
   observables_.substeps = 0;
@@ -213,13 +312,10 @@ void Simulation::step() {
                                               : 1);
     derive();
   }
-  if (anything_moving) {
-    rain_and_check(rain_acts, false);
-    integrate(params_.dt);
-  } else {
-    // Quiet step: nobody moves, so the interaction forces are still those cached.
-    rain_and_check(rain_acts, true);
-  }
+  // Masses and friction changed if it rained: every resting particle is checked (Eq. 2).
+  water_sum_ = -1;
+  if (rain_acts) rain_and_check(true, true);
+  if (anything_moving) integrate(params_.dt);
   observables_.dynamics_time += params_.dt;
   ++observables_.step;
   finish_step();
@@ -230,8 +326,7 @@ void Simulation::step() {
 Real Simulation::substep_limit() const {
   const Real d = params_.max_displacement * derived_.sigma;
   Real limit = std::numeric_limits<Real>::infinity();
-  for (int i = 0; i < particles_.size(); ++i) {
-    if (particles_.status[i] != ParticleStatus::kMoving) continue;
+  for (int i : movers_) {
     const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
     const Real speed = std::hypot(particles_.vx[i], particles_.vy[i]);
     const Real accel = std::sqrt(active_force_squared(i, total_mass)) / total_mass;
@@ -245,22 +340,24 @@ void Simulation::integrate(Real duration) {
   Real remaining = duration;
   const Real tolerance = duration * 1e-12;
   int substeps = 0;
-  while (remaining > tolerance && moving_count_ > 0) {
+  elapsed_in_step_ = 0;
+  while (remaining > tolerance && !movers_.empty()) {
     const Real limit = substep_limit();
     if (!(limit > 0)) {
       failed_ = true;
-      throw NumericalError("non-finite motion at t = " + std::to_string(observables_.dynamics_time) +
-                           ": a force or velocity became NaN/inf (lower dt or epsilon)");
+      throw NumericalError("non-finite motion at dynamics time " +
+                           std::to_string(observables_.dynamics_time) +
+                           ": a force or velocity became NaN or infinite (lower dt or epsilon)");
     }
     // Equal sub-steps for what remains, so the step ends exactly on the output grid.
-    const auto pieces = static_cast<Real>(std::ceil(remaining / limit - 1e-9));
-    const Real h = remaining / std::max<Real>(1, pieces);
+    const Real pieces = std::max<Real>(1, std::ceil(remaining / limit - 1e-9));
+    const Real h = remaining / pieces;
     if (++substeps > params_.max_substeps) {
       failed_ = true;
       std::ostringstream m;
       m << "step at dynamics time " << observables_.dynamics_time << " needs more than "
         << params_.max_substeps << " sub-steps (sub-step " << h
-        << "): particles move too fast for dt; lower dt, epsilon or raise max_substeps";
+        << "): particles move too fast for dt; lower dt or epsilon, or raise max_substeps";
       throw NumericalError(m.str());
     }
     // Velocity Verlet, Eqs. 13-14, with dynamic friction inside each half kick.
@@ -269,27 +366,24 @@ void Simulation::integrate(Real duration) {
     compute_forces();
     kick(h / 2);
     elapsed_in_step_ += h;
-    update_status();
+    update_status(all_perturbed_);
     remaining -= h;
   }
+  if (movers_.empty()) restore_perturbed();
   observables_.substeps = substeps;
   elapsed_in_step_ = 0;
-  mean_friction_factor_ = -1;  // positions changed: refresh in finish_step
+  mean_friction_factor_ = -1;
 }
 
 // Half kick v += (F^(a)/M - mu_d g cos(alpha) v_hat) h/2 (Eqs. 10-12); friction stops the
 // particle rather than reversing it.
 void Simulation::kick(Real half_step) {
-  for (int i = 0; i < particles_.size(); ++i) {
-    if (particles_.status[i] != ParticleStatus::kMoving) continue;
+  for (int i : movers_) {
     const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-    const bool flat = in_runout(i);
-    const Real g_sin = flat ? 0 : derived_.g_sin;
-    const Real g_cos = flat ? params_.gravity : derived_.g_cos;
-    Real vx = particles_.vx[i] + (g_sin + particles_.fx[i] / total_mass) * half_step;
+    Real vx = particles_.vx[i] + (g_sin_[i] + particles_.fx[i] / total_mass) * half_step;
     Real vy = particles_.vy[i] + (particles_.fy[i] / total_mass) * half_step;
     const Real speed = std::hypot(vx, vy);
-    const Real friction_dv = dynamic_friction_at(i) * g_cos * half_step;
+    const Real friction_dv = derived_.dynamic_friction * factor_[i] * g_cos_[i] * half_step;
     if (speed > friction_dv) {
       const Real keep = 1 - friction_dv / speed;
       vx *= keep;
@@ -303,19 +397,22 @@ void Simulation::kick(Real half_step) {
 }
 
 void Simulation::drift(Real step) {
-  for (int i = 0; i < particles_.size(); ++i) {
-    if (particles_.status[i] != ParticleStatus::kMoving) continue;
+  bool someone_left = false;
+  for (int i : movers_) {
     particles_.x[i] += particles_.vx[i] * step;
     particles_.y[i] += particles_.vy[i] * step;
     apply_boundaries(i);
+    someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
   }
+  if (someone_left)
+    std::erase_if(movers_, [&](int i) { return particles_.status[i] == ParticleStatus::kLeft; });
 }
 
 void Simulation::leave(int i) {
-  if (particles_.status[i] == ParticleStatus::kMoving) --moving_count_;
   particles_.status[i] = ParticleStatus::kLeft;
   particles_.vx[i] = particles_.vy[i] = 0;
   particles_.fx[i] = particles_.fy[i] = 0;
+  grid_.remove(i);
   ++left_count_;
   if (!events_.empty() && events_.back().ongoing() && particles_.last_event[i] == events_.back().id)
     ++events_.back().left;
@@ -345,8 +442,7 @@ void Simulation::apply_boundaries(int i) {
         particles_.vy[i] = -particles_.vy[i];
       }
       if (y >= width) {
-        y = 2 * width - y;
-        if (y >= width) y = std::nextafter(width, 0.0);
+        y = std::min(2 * width - y, std::nextafter(width, 0.0));
         particles_.vy[i] = -particles_.vy[i];
       }
       break;
@@ -355,18 +451,19 @@ void Simulation::apply_boundaries(int i) {
       if (y >= width) y -= width;
       break;
   }
-  update_surface_index(i);
+  grid_.move(i, x, y);
+  refresh_local(i);
 }
 
-// After the forces at the new positions: resting particles may trigger (Eq. 2); moving ones
-// slower than the threshold stop where static friction + cohesion hold them again.
-void Simulation::update_status() {
+// After the forces at the new positions: moving particles slower than the threshold stop where
+// static friction + cohesion hold them again; resting ones whose force changed may trigger
+// (Eq. 2). Then the rest forces around every particle that changed status are renewed.
+void Simulation::update_status(bool all_resting) {
   const Real v2_threshold = params_.velocity_threshold * params_.velocity_threshold;
-  for (int i = 0; i < particles_.size(); ++i) {
-    const ParticleStatus status = particles_.status[i];
-    if (status == ParticleStatus::kResting) {
-      try_trigger(i);
-    } else if (status == ParticleStatus::kMoving) {
+  // Triggers found by rain_and_check are already in changed_.
+  const std::size_t already = changed_.size();
+  if (already == 0) {
+    for (int i : movers_) {
       const Real vx = particles_.vx[i], vy = particles_.vy[i];
       if (vx * vx + vy * vy >= v2_threshold) continue;
       const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
@@ -374,26 +471,60 @@ void Simulation::update_status() {
       if (active_force_squared(i, total_mass) > threshold * threshold) continue;
       particles_.status[i] = ParticleStatus::kResting;
       particles_.vx[i] = particles_.vy[i] = 0;
-      --moving_count_;
+      changed_.push_back(i);
+    }
+    if (all_resting) {
+      for (int i = 0; i < particles_.size(); ++i)
+        if (particles_.status[i] == ParticleStatus::kResting) try_trigger(i);
+    } else {
+      for (std::size_t k = 0; k < perturbed_.size(); ++k) {
+        const int i = perturbed_[k];
+        if (particles_.status[i] == ParticleStatus::kResting) try_trigger(i);
+      }
     }
   }
+  if (changed_.empty()) return;
+  // Movers: drop the stopped, add the triggered, keep ascending order.
+  std::erase_if(movers_, [&](int i) { return particles_.status[i] != ParticleStatus::kMoving; });
+  for (int i : changed_)
+    if (particles_.status[i] == ParticleStatus::kMoving) movers_.push_back(i);
+  std::sort(movers_.begin(), movers_.end());
+  // Rest forces: a particle that changed status adds to or leaves its resting neighbours'.
+  std::vector<int> dirty;
+  for (int p : changed_) {
+    if (particles_.status[p] == ParticleStatus::kResting) dirty.push_back(p);
+    grid_.for_each_neighbour(p, particles_.x[p], particles_.y[p], particles_.x, particles_.y,
+                             [&](int j, Real, Real, Real) {
+                               if (particles_.status[j] == ParticleStatus::kResting) dirty.push_back(j);
+                             });
+  }
+  std::sort(dirty.begin(), dirty.end());
+  dirty.erase(std::unique(dirty.begin(), dirty.end()), dirty.end());
+  for (int j : dirty) {
+    recompute_rest_force(j);
+    if (!all_perturbed_) mark_perturbed(j);
+  }
+  changed_.clear();
 }
 
 void Simulation::finish_step() {
   Observables& o = observables_;
   const int n = particles_.size();
-  Real kinetic = 0, speed_sum = 0, water = 0;
-  const bool refresh_factor = mean_friction_factor_ < 0;
-  Real factor_sum = 0;
-  for (int i = 0; i < n; ++i) {
-    const ParticleStatus status = particles_.status[i];
-    if (status == ParticleStatus::kLeft) continue;
-    water += particles_.water[i];
-    if (refresh_factor) factor_sum += surface_.friction_factor.data()[surface_index_[i]];
-    if (status != ParticleStatus::kMoving) continue;
+  Real kinetic = 0, speed_sum = 0;
+  for (int i : movers_) {
     const Real v2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
     kinetic += 0.5 * (particles_.dry_mass[i] + particles_.water[i]) * v2;
     speed_sum += std::sqrt(v2);
+  }
+  Real water = water_sum_, factor_sum = 0;
+  const bool refresh_factor = mean_friction_factor_ < 0;
+  if (refresh_factor || water < 0) {
+    water = 0;
+    for (int i = 0; i < n; ++i) {
+      if (particles_.status[i] == ParticleStatus::kLeft) continue;
+      water += particles_.water[i];
+      factor_sum += factor_[i];
+    }
   }
   o.on_slope = n - left_count_;
   if (refresh_factor) mean_friction_factor_ = o.on_slope > 0 ? factor_sum / o.on_slope : 1;
@@ -402,10 +533,11 @@ void Simulation::finish_step() {
     throw NumericalError("kinetic energy became non-finite at dynamics time " +
                          std::to_string(o.dynamics_time));
   }
+  const int moving = static_cast<int>(movers_.size());
   o.kinetic_energy = kinetic;
-  o.moving = moving_count_;
+  o.moving = moving;
   o.left = left_count_;
-  o.mean_speed_moving = moving_count_ > 0 ? speed_sum / moving_count_ : 0;
+  o.mean_speed_moving = moving > 0 ? speed_sum / moving : 0;
   o.total_water = water;
   o.mean_static_friction = derived_.static_friction * mean_friction_factor_;
   o.mean_dynamic_friction = derived_.dynamic_friction * mean_friction_factor_;
@@ -414,7 +546,7 @@ void Simulation::finish_step() {
     EventRecord& e = events_.back();
     e.peak_kinetic_energy = std::max(e.peak_kinetic_energy, kinetic);
     e.kinetic_energy_integral += kinetic * params_.dt;
-    if (moving_count_ == 0) {
+    if (moving == 0) {
       e.end_dynamics_time = o.dynamics_time;
       e.duration = e.end_dynamics_time - e.start_dynamics_time;
     }
@@ -435,7 +567,9 @@ void Simulation::apply(const Command& command) {
     validate(next);
     params_ = next;
     derive();
-    forces_valid_ = false;
+    for (int i = 0; i < particles_.size(); ++i) refresh_local(i);
+    mean_friction_factor_ = -1;
+    forces_valid_ = false;  // epsilon may have changed: rest forces are renewed at the next step
   } else if (const auto* rain = std::get_if<SetRainIntensity>(&command)) {
     apply(SetParam{"rain_intensity", rain->intensity});
   } else if (const auto* paint = std::get_if<PaintSurface>(&command)) {
@@ -448,10 +582,11 @@ void Simulation::apply(const Command& command) {
         << " values, got " << paint->values.rows() << " x " << paint->values.cols();
       throw std::invalid_argument(m.str());
     }
-    if (!(paint->values >= 0).all() || !paint->values.isFinite().all())
+    if (!paint->values.isFinite().all() || !(paint->values >= 0).all())
       throw std::invalid_argument(std::string("painting ") + name +
                                   ": every value must be finite and >= 0");
     field = paint->values;
+    for (int i = 0; i < particles_.size(); ++i) refresh_local(i);
     mean_friction_factor_ = -1;
   }
 }

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "engine/cell_grid.hpp"
 #include "engine/cell_list.hpp"
 #include "engine/observables.hpp"
 #include "engine/param_table.hpp"
@@ -79,40 +80,56 @@ class Simulation {
 
  private:
   void initialise();
+  void derive();
+  void refresh_local(int i);
+  void rebuild_forces();
   void rain_and_check(bool rain, bool check);
   void integrate(Real duration);
   [[nodiscard]] Real substep_limit() const;
   void kick(Real half_step);
   void drift(Real step);
   void compute_forces();
-  void update_status();
+  void compute_forces_sparse();
+  void recompute_rest_force(int i);
+  void mark_perturbed(int i);
+  void restore_perturbed();
+  void update_status(bool all_resting);
   [[nodiscard]] Real static_threshold(int i, Real total_mass) const;
   [[nodiscard]] Real active_force_squared(int i, Real total_mass) const;
-  void try_trigger(int i);
+  bool try_trigger(int i);
   void record_trigger(int i);
   void leave(int i);
   void apply_boundaries(int i);
-  void update_surface_index(int i);
   void finish_step();
-  [[nodiscard]] bool in_runout(int i) const;
 
   Params params_;
   Particles particles_;
   Surface surface_;
-  CellList cells_;
-  Rng rain_rng_;
+  CellList cells_;      // full half-shell pair loop, when many particles move
+  CellGrid grid_;       // linked cells, for the neighbourhoods of the few that move
+  std::uint64_t rain_key_ = 0;       // counter_uniform key of the rain stream
+  std::int64_t rain_steps_ = 0;      // rain steps so far: the rain draws' counter
+  Real water_sum_ = -1;              // sum of water found by this step's rain loop; < 0: none
   Observables observables_;
   std::vector<EventRecord> events_;
   std::vector<TriggerRecord> triggers_;
-  // Derived from params_ once per change (the hot loops read these).
+  // Derived from params_ and the wetting clock (the hot loops read these).
   struct Derived {
     Real sigma = 0, g_sin = 0, g_cos = 0, static_friction = 0, dynamic_friction = 0;
   } derived_;
-  void derive();
-  std::vector<int> surface_index_;  // per particle, flat index of its surface cell
-  Real mean_friction_factor_ = 1;    // over particles on the slope; refreshed after motion
-  Real elapsed_in_step_ = 0;  // [time] sub-step time already integrated in the current step
-  int moving_count_ = 0;
+  PairPotential potential_;
+  // Per particle, what the surface and the slope give where it stands.
+  RealArray factor_, cohesion_, g_sin_, g_cos_;
+  // Interaction force from resting neighbours only: constant while they rest, so a step where
+  // few particles move recomputes only the pairs that involve a moving one.
+  RealArray rest_fx_, rest_fy_;
+  std::vector<int> movers_;           // ids of moving particles, ascending
+  std::vector<int> perturbed_;        // resting particles whose force differs from rest force
+  std::vector<char> perturbed_flag_;
+  bool all_perturbed_ = false;
+  std::vector<int> changed_;          // status changes in the current sub-step
+  Real elapsed_in_step_ = 0;          // [time] sub-step time already integrated in this step
+  Real mean_friction_factor_ = -1;    // over particles on the slope; < 0: to refresh
   int left_count_ = 0;
   bool forces_valid_ = false;
   bool failed_ = false;
