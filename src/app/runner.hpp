@@ -14,6 +14,7 @@
 
 namespace rainslide::script {
 class Scenario;
+struct StepRequests;
 }
 namespace rainslide::exporter {
 class RunWriter;
@@ -32,6 +33,8 @@ struct RunOptions {
   int quiet_stride = 10;              // write a timeseries row every this many quiet steps
                                       // (steps with motion or triggers are always written)
   std::filesystem::path initial_frames;  // start from the last frame of this .xyz instead
+  std::filesystem::path lua_dir;      // the app's own Lua library (require looks there)
+  std::string version = "unknown";    // recorded in every output
 };
 
 // A line for the viewer: script messages, errors, event notices.
@@ -62,6 +65,9 @@ class Runner {
   // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines.
   void run_lua(const std::string& code);
   void finish(RunStatus status);  // flush everything, write run.json; idempotent
+  // Flushes the run folder and writes the plots into DIR/plots; returns a line for the viewer
+  // saying where they went (or why not: no output folder, gnuplot missing ...). Never throws.
+  std::string export_now();
 
   [[nodiscard]] const engine::Simulation& simulation() const { return *simulation_; }
   [[nodiscard]] const RunOptions& options() const { return options_; }
@@ -74,6 +80,9 @@ class Runner {
 
  private:
   void log(LogLine::Kind kind, std::string text);
+  void handle(const script::StepRequests& requests);
+  void note_events();
+  double wall_seconds() const;
   RunOptions options_;
   std::string scenario_name_;
   double until_ = 0;
@@ -83,8 +92,11 @@ class Runner {
   std::unique_ptr<exporter::RunWriter> writer_;
   std::vector<LogLine> log_;
   RunStatus status_ = RunStatus::kRunning;
-  double rain_stop_time_ = -1;  // presets without a script (sim1b: 20)
   bool pause_requested_ = false;
+  std::string last_error_;          // the first error, for run.json
+  std::size_t events_noted_ = 0;    // events already announced in the log
+  bool event_start_noted_ = false;
+  std::int64_t start_ns_ = 0;
 };
 
 }  // namespace rainslide::app

@@ -90,9 +90,9 @@ void Simulation::derive() {
 
 // What the surface and the slope give under particle i: beyond the toe the ground is flat.
 void Simulation::refresh_local(int i) {
-  const int c = surface_.cell_x(particles_.x[i]) * surface_.ny() + surface_.cell_y(particles_.y[i]);
-  factor_[i] = surface_.friction_factor.data()[c];
-  cohesion_[i] = surface_.cohesion.data()[c];
+  const int cx = surface_.cell_x(particles_.x[i]), cy = surface_.cell_y(particles_.y[i]);
+  factor_[i] = surface_.friction_factor(cx, cy);
+  cohesion_[i] = surface_.cohesion(cx, cy);
   const bool flat = params_.toe >= 0 && particles_.x[i] > params_.toe;
   g_sin_[i] = flat ? 0 : derived_.g_sin;
   g_cos_[i] = flat ? params_.gravity : derived_.g_cos;
@@ -306,7 +306,9 @@ void Simulation::step() {
   observables_.substeps = 0;
   observables_.rain_intensity = rain_acts ? params_.rain_intensity : 0;
   if (rain_acts) {
-    observables_.rain_time += params_.dt;
+    // Clocks from step counts, so t = 3000 is 300000 steps of 0.01 exactly, without drift.
+    ++rain_clock_steps_;
+    observables_.rain_time = static_cast<Real>(rain_clock_steps_) * params_.dt;
     observables_.wetting += params_.dt * (params_.lubrication == Lubrication::kRainDriven
                                               ? params_.rain_intensity
                                               : 1);
@@ -316,8 +318,8 @@ void Simulation::step() {
   water_sum_ = -1;
   if (rain_acts) rain_and_check(true, true);
   if (anything_moving) integrate(params_.dt);
-  observables_.dynamics_time += params_.dt;
   ++observables_.step;
+  observables_.dynamics_time = static_cast<Real>(observables_.step) * params_.dt;
   finish_step();
 }
 

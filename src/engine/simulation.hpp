@@ -109,6 +109,7 @@ class Simulation {
   CellGrid grid_;       // linked cells, for the neighbourhoods of the few that move
   std::uint64_t rain_key_ = 0;       // counter_uniform key of the rain stream
   std::int64_t rain_steps_ = 0;      // rain steps so far: the rain draws' counter
+  std::int64_t rain_clock_steps_ = 0;  // steps in which the rain clock advanced
   Real water_sum_ = -1;              // sum of water found by this step's rain loop; < 0: none
   Observables observables_;
   std::vector<EventRecord> events_;

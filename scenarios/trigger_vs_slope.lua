@@ -1,0 +1,32 @@
+-- trigger_vs_slope: Fig. 3b. One isolated particle (a 1 x 1 grid, so no neighbours push it)
+-- on a slope, with constant mass (no rain water) and friction falling with time (Eq. 9).
+-- It starts to slide at the trigger time T of Eq. 18. Change the slope and run again:
+--   rainslide run scenarios/trigger_vs_slope.lua --set slope_angle=50
+-- Watch: the simulated trigger time matches Eq. 18 within one step; steeper slopes fail
+-- sooner. (Fig. 3b's c' = 0.1 with m = 0.01 never triggers with g = 9.81, because
+-- sin(alpha) < c' / (m g); we use c' = 0.01.)
+scenario { name = "trigger_vs_slope", horizon = 500 }
+
+set {
+  grid_nx = 1, grid_ny = 1,
+  mass = 0.01, cohesion = 0.01, cohesion_noise = 0, friction_spread = 0,
+  static_friction_dry = 1.15, static_friction_wet = 0.45,
+  dynamic_friction_dry = 0.45, dynamic_friction_wet = 0.3,
+  lubrication = "time", lubrication_rate = 0.01,
+  rain_intensity = 0,   -- constant mass: Eq. 18 holds exactly
+  slope_angle = 40,
+}
+
+on_start(function()
+  say("Eq. 18 for these parameters:")
+  for angle = 30, 55, 5 do
+    say("  slope %2d deg: T = %.2f", angle, analytic.trigger_time{ slope_angle = angle })
+  end
+end)
+
+on_event("start", function(ev)
+  local expected = analytic.trigger_time{ slope_angle = param("slope_angle") }
+  say("slope %.1f deg: the particle triggered at t = %.2f; Eq. 18 gives T = %.2f",
+      param("slope_angle"), ev.trigger_time, expected)
+  stop()
+end)

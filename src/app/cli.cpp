@@ -1,0 +1,110 @@
+// Command-line parsing with CLI11: subcommands run, plot and params; the bare command is the view.
+#include "app/cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+namespace rainslide::app {
+namespace {
+
+void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string>& sets) {
+  RunOptions& run = request.run;
+  app.add_option("scenario", run.scenario,
+                 "preset (default, sim1, sim1b, sim2, sim3) or a scenario file (.lua)")
+      ->capture_default_str();
+  app.add_option("--until,-t", run.until, "horizon on the rain clock [time] (default: the scenario's)");
+  app.add_option("--out,-o", run.out_dir, "output folder (default: runs/<scenario>)");
+  app.add_option("--seed,-s", run.seed, "random seed (overrides the scenario's)");
+  app.add_option("--set", sets, "set a parameter before the start: --set slope_angle=40 (repeatable)")
+      ->type_name("KEY=VALUE");
+  app.add_option("--frames", run.frame_interval,
+                 "write extended-XYZ frames to frames.xyz every this much rain time");
+  app.add_option("--from", run.initial_frames, "start from the last frame of an .xyz file")
+      ->check(CLI::ExistingFile);
+  app.add_option("--quiet-stride", run.quiet_stride,
+                 "timeseries row every this many steps without motion (1: every step)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+void split_sets(const std::vector<std::string>& sets, RunOptions& run) {
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--set " + s + ": expected KEY=VALUE (e.g. --set slope_angle=40)");
+    run.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+}
+
+}  // namespace
+
+std::string version_string() { return RAINSLIDE_VERSION; }
+
+std::filesystem::path find_lua_dir(const char* argv0) {
+  if (const char* env = std::getenv("RAINSLIDE_LUA_DIR"); env && *env) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+  if (!ec) {
+    const auto installed = exe.parent_path().parent_path() / "share" / "rainslide" / "lua";
+    if (std::filesystem::is_directory(installed, ec)) return installed;
+  }
+  (void)argv0;
+  return std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+}
+
+bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_code) {
+  CLI::App app{"rainslide " + version_string() +
+               ": a particle model of rain-induced shallow landslides, for the classroom.\n"
+               "Without a subcommand it opens the live view (headless summary when stdout is "
+               "not a terminal)."};
+  app.set_version_flag("--version", version_string());
+  std::vector<std::string> live_sets, run_sets;
+  add_run_options(app, request, live_sets);
+
+  CLI::App* run = app.add_subcommand("run", "run headless and write a run folder");
+  CliRequest run_request;
+  add_run_options(*run, run_request, run_sets);
+  run->add_flag("--plots", run_request.plots, "write plots into OUT/plots at the end");
+  run->add_flag("--quiet,-q", run_request.quiet, "no progress bar and no summary");
+
+  CLI::App* plot = app.add_subcommand("plot", "re-plot run folders (several: comparison plots)");
+  plot->add_option("dirs", request.plot_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
+  plot->add_option("--label", request.plot_labels, "legend label per folder (repeatable)");
+  plot->add_option("--out,-o", request.plot_out, "where to write (default DIR/plots, or ./comparison)");
+  plot->add_option("--format", request.plot_format, "png, svg or pdf")
+      ->check(CLI::IsMember({"png", "svg", "pdf"}))
+      ->capture_default_str();
+
+  app.add_subcommand("params", "list every parameter with its unit, default and meaning");
+  app.require_subcommand(0, 1);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    exit_code = app.exit(error);
+    if (exit_code != 0) exit_code = kExitUsage;
+    return false;
+  }
+  try {
+    if (run->parsed()) {
+      run_request.mode = Mode::kRun;
+      split_sets(run_sets, run_request.run);
+      request = run_request;
+    } else if (plot->parsed()) {
+      request.mode = Mode::kPlot;
+    } else if (app.got_subcommand("params")) {
+      request.mode = Mode::kParams;
+    } else {
+      request.mode = Mode::kLive;
+      split_sets(live_sets, request.run);
+    }
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "rainslide: " << error.what() << '\n';
+    exit_code = kExitUsage;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rainslide::app

@@ -1,0 +1,45 @@
+// The command line: what the user asked for, parsed and checked, before anything runs.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "app/runner.hpp"
+
+namespace rainslide::app {
+
+// Exit statuses (README "Exit status").
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;       // anything else that went wrong
+inline constexpr int kExitUsage = 2;         // bad command line or parameter
+inline constexpr int kExitScriptError = 3;   // the scenario script failed
+inline constexpr int kExitNumerical = 4;     // the engine could not integrate a step
+inline constexpr int kExitOutput = 5;        // an output folder or file could not be written
+inline constexpr int kExitInterrupted = 130; // Ctrl-C
+
+enum class Mode { kLive, kRun, kPlot, kParams };
+
+struct CliRequest {
+  Mode mode = Mode::kLive;
+  RunOptions run;
+  bool plots = false;                          // run: write plots at the end
+  bool quiet = false;                          // run: no progress bar, no summary
+  std::vector<std::filesystem::path> plot_dirs;  // plot: run folders (several: comparison)
+  std::vector<std::string> plot_labels;
+  std::filesystem::path plot_out;              // plot: where (default DIR/plots or ./comparison)
+  std::string plot_format = "png";             // png, svg or pdf
+  bool help_printed = false;                   // --help / --version handled, exit 0
+};
+
+// Throws CLI::ParseError (through CLI11's own handling in main) or std::invalid_argument.
+// `exit_code` receives the status when parsing ends the program (help, version, usage error).
+bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_code);
+
+// Where the app's own Lua library is: $RAINSLIDE_LUA_DIR, then <exe>/../share/rainslide/lua,
+// then the source tree's lua/.
+std::filesystem::path find_lua_dir(const char* argv0);
+
+std::string version_string();
+
+}  // namespace rainslide::app

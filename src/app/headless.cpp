@@ -1,0 +1,117 @@
+// Headless runs: signal-safe stop flag, progress on stderr only when it is a terminal.
+#include "app/headless.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+
+namespace rainslide::app {
+namespace {
+
+volatile std::sig_atomic_t g_stop_signal = 0;  // set by the handler only
+extern "C" void rainslide_headless_on_signal(int signal) { g_stop_signal = signal; }
+
+// Installs the handlers for its lifetime and restores the previous ones.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    previous_int_ = std::signal(SIGINT, rainslide_headless_on_signal);
+    previous_term_ = std::signal(SIGTERM, rainslide_headless_on_signal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*previous_int_)(int) = nullptr;
+  void (*previous_term_)(int) = nullptr;
+};
+
+void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
+  const auto& o = runner.simulation().observables();
+  const double fraction = std::min(1.0, o.rain_time / runner.until());
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(fraction * kWidth);
+  err << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
+      << std::string(static_cast<std::size_t>(kWidth - filled), ' ') << "] t = " << std::fixed
+      << std::setprecision(1) << o.rain_time << " / " << runner.until() << "  events "
+      << o.events << "  moving " << o.moving << "  left " << o.left << "  " << seconds << " s  "
+      << std::defaultfloat << std::flush;
+}
+
+}  // namespace
+
+int exit_code_for(RunStatus status) {
+  switch (status) {
+    case RunStatus::kCompleted: return kExitOk;
+    case RunStatus::kInterrupted: return kExitInterrupted;
+    case RunStatus::kScriptError: return kExitScriptError;
+    case RunStatus::kNumericalError: return kExitNumerical;
+    case RunStatus::kRunning: return kExitFailure;
+  }
+  return kExitFailure;
+}
+
+void print_summary(const Runner& runner, std::ostream& out) {
+  const auto& sim = runner.simulation();
+  const auto& o = sim.observables();
+  int moved = 0;
+  for (int i = 0; i < sim.particles().size(); ++i) moved += sim.particles().last_event[i] >= 0;
+  out << "scenario " << runner.scenario_name() << ", seed " << runner.seed() << ": rain clock t = "
+      << o.rain_time << ", dynamics clock t = " << o.dynamics_time << "\n"
+      << "  events " << o.events << ", triggers " << o.triggered << ", particles moved " << moved
+      << " of " << sim.particles().size() << ", left the slope " << o.left << "\n";
+  if (!runner.options().out_dir.empty())
+    out << "  outputs in " << runner.options().out_dir.string() << "/ (timeseries.csv, events.csv, "
+        << "triggers.csv, particles.csv, run.json)\n";
+}
+
+int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err) {
+  const StopSignals signals;
+  const bool progress = !quiet && isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  auto last_draw = start;
+  std::size_t log_printed = 0;
+  auto print_log = [&] {
+    const auto& log = runner.log();
+    if (log_printed > log.size()) log_printed = 0;  // the log was trimmed
+    for (; log_printed < log.size(); ++log_printed) {
+      const auto& line = log[log_printed];
+      if (line.kind == LogLine::Kind::kEvent) continue;  // the catalog has them
+      if (progress) err << '\r' << std::string(100, ' ') << '\r';
+      (line.kind == LogLine::Kind::kError ? err : out)
+          << "[t = " << line.rain_time << "] " << line.text << '\n';
+    }
+  };
+  while (runner.step()) {
+    if (g_stop_signal) {
+      runner.finish(RunStatus::kInterrupted);
+      break;
+    }
+    if ((runner.simulation().observables().step & 255) == 0) {
+      print_log();
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && now - last_draw > std::chrono::milliseconds(200)) {
+        draw_progress(err, runner, std::chrono::duration<double>(now - start).count());
+        last_draw = now;
+      }
+    }
+  }
+  if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
+  print_log();
+  if (runner.status() == RunStatus::kInterrupted)
+    err << "interrupted: outputs so far are in " << runner.options().out_dir.string() << "\n";
+  if (plots && !runner.options().out_dir.empty()) out << runner.export_now() << '\n';
+  if (!quiet) print_summary(runner, out);
+  return exit_code_for(runner.status());
+}
+
+}  // namespace rainslide::app

@@ -1,0 +1,127 @@
+// rainslide: the live view, `run` (headless), `plot` (re-plot run folders), `params`.
+#include <unistd.h>
+
+#include <iomanip>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/headless.hpp"
+#include "app/live.hpp"
+#include "app/runner.hpp"
+#include "engine/param_table.hpp"
+#include "export/plots.hpp"
+#include "export/run_folder.hpp"
+#include "script/scenario.hpp"
+
+namespace app = rainslide::app;
+namespace engine = rainslide::engine;
+namespace exporter = rainslide::exporter;
+
+namespace {
+
+// The non-interactive bare command runs this far, so it stays quick.
+constexpr double kSummaryHorizon = 1000;
+
+std::filesystem::path default_out_dir(const std::string& scenario) {
+  return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
+}
+
+// Builds a runner, turning each kind of failure into its message and exit status.
+std::unique_ptr<app::Runner> make_runner(const app::RunOptions& options, int& exit_code) {
+  try {
+    return std::make_unique<app::Runner>(options);
+  } catch (const rainslide::script::ScriptError& error) {
+    std::cerr << "rainslide: " << error.what() << '\n';
+    if (!error.traceback().empty()) std::cerr << error.traceback() << '\n';
+    exit_code = app::kExitScriptError;
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "rainslide: " << error.what() << '\n';
+    exit_code = app::kExitUsage;
+  } catch (const std::exception& error) {
+    std::cerr << "rainslide: " << error.what() << '\n';
+    exit_code = app::kExitOutput;
+  }
+  return nullptr;
+}
+
+int print_params() {
+  const engine::Params defaults;
+  std::cout << std::left << std::setw(24) << "name" << std::setw(16) << "default" << std::setw(14)
+            << "unit" << "run-time  meaning\n";
+  for (const auto& info : engine::param_table()) {
+    std::cout << std::setw(24) << info.name << std::setw(16)
+              << engine::param_to_string(engine::get_param(defaults, info.name)) << std::setw(14)
+              << (info.unit.empty() ? "-" : info.unit) << std::setw(10)
+              << (info.runtime ? "yes" : "no") << info.help << '\n';
+  }
+  return app::kExitOk;
+}
+
+int plot_folders(const app::CliRequest& request) {
+  try {
+    std::vector<exporter::RunData> runs;
+    for (const auto& dir : request.plot_dirs) runs.push_back(exporter::read_run_folder(dir));
+    exporter::PlotOptions options;
+    exporter::PlotReport report;
+    if (runs.size() == 1) {
+      options.out_dir = request.plot_out.empty() ? request.plot_dirs[0] / "plots" : request.plot_out;
+      report = exporter::write_plots(runs[0], options);
+    } else {
+      options.out_dir = request.plot_out.empty() ? "comparison" : request.plot_out;
+      std::vector<std::string> labels = request.plot_labels;
+      for (std::size_t k = labels.size(); k < runs.size(); ++k)
+        labels.push_back(request.plot_dirs[k].filename().string());
+      report = exporter::write_comparison(runs, labels, options);
+    }
+    std::cout << report.written.size() << " files written to " << options.out_dir.string() << '\n';
+    for (const auto& note : report.notes) std::cout << "note: " << note << '\n';
+    return app::kExitOk;
+  } catch (const std::exception& error) {
+    std::cerr << "rainslide plot: " << error.what() << '\n';
+    return app::kExitOutput;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  app::CliRequest request;
+  int exit_code = app::kExitOk;
+  if (!app::parse_command_line(argc, argv, request, exit_code)) return exit_code;
+  request.run.lua_dir = app::find_lua_dir(argv[0]);
+  request.run.version = app::version_string();
+  if (request.run.out_dir.empty() && request.mode != app::Mode::kPlot)
+    request.run.out_dir = default_out_dir(request.run.scenario);
+
+  switch (request.mode) {
+    case app::Mode::kParams: return print_params();
+    case app::Mode::kPlot: return plot_folders(request);
+    case app::Mode::kRun: {
+      auto runner = make_runner(request.run, exit_code);
+      if (!runner) return exit_code;
+      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr);
+    }
+    case app::Mode::kLive: break;
+  }
+  if (!isatty(STDOUT_FILENO) || !isatty(STDIN_FILENO)) {
+    // Not a terminal (a pipe, CI): do useful work headless and say how to get the view.
+    if (request.run.until <= 0) request.run.until = kSummaryHorizon;
+    auto runner = make_runner(request.run, exit_code);
+    if (!runner) return exit_code;
+    const int status = app::run_headless(*runner, true, false, std::cout, std::cerr);
+    std::cout << "(stdout is not a terminal, so this ran headless to t = " << runner->until()
+              << "; run `rainslide` in a terminal for the live view)\n";
+    return status;
+  }
+  auto runner = make_runner(request.run, exit_code);
+  if (!runner) return exit_code;
+  app::LiveOptions live;
+  if (request.run.scenario.size() > 4 &&
+      request.run.scenario.compare(request.run.scenario.size() - 4, 4, ".lua") == 0)
+    live.scenario_file = request.run.scenario;
+  const app::RunOptions options = request.run;
+  live.make_runner = [options] { return std::make_unique<app::Runner>(options); };
+  const int status = app::run_live(*runner, live);
+  if (status != 0) return status;
+  return runner->status() == app::RunStatus::kScriptError ? app::kExitOk : app::kExitOk;
+}

@@ -1,0 +1,61 @@
+// Writes a run folder as the run goes: timeseries, events, triggers, particles, frames, run.json.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "engine/simulation.hpp"
+
+namespace rainslide::exporter {
+
+struct RunWriterConfig {
+  std::string scenario;            // preset name or scenario file
+  std::string version;             // rainslide version
+  double until = 0;                // [time] rain-clock horizon
+  int quiet_stride = 10;           // a timeseries row every this many quiet steps (>= 1)
+  double frame_interval = -1;      // [time] frames.xyz every this (rain clock); < 0: no frames
+};
+
+// Files (all CSV with a header row; formats in docs/outputs.md):
+//   timeseries.csv  every step with motion or triggers, plus every quiet_stride-th quiet step
+//   events.csv      one row per finished event, appended as it ends (ongoing ones at finish())
+//   triggers.csv    every static -> dynamic transition, appended as it happens
+//   particles.csv   final state with initial positions (written by finish())
+//   frames.xyz      extended XYZ frames (optional)
+//   run.json        every parameter, seed, version, status, wall time (at start and at finish())
+// Rows are flushed about once a second of wall time, so an interrupted run keeps what it computed.
+class RunWriter {
+ public:
+  // Creates the folder; throws std::runtime_error naming it when it cannot be written.
+  RunWriter(const std::filesystem::path& dir, RunWriterConfig info, const engine::Simulation& sim);
+  void write_step(const engine::Simulation& sim);
+  // particles.csv and run.json as of now, everything flushed (an export during a run).
+  void snapshot(const engine::Simulation& sim, const std::string& status, const std::string& message,
+                double wall_seconds);
+  // The end: ongoing events too, then snapshot(). status: "completed", "interrupted",
+  // "script_error", "numerical_error"; message may be empty.
+  void finish(const engine::Simulation& sim, const std::string& status, const std::string& message,
+              double wall_seconds);
+  void flush();
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  void write_run_json(const engine::Simulation& sim, const std::string& status,
+                      const std::string& message, double wall_seconds);
+  void write_frame(const engine::Simulation& sim);
+
+  std::filesystem::path dir_;
+  RunWriterConfig info_;
+  std::ofstream timeseries_, events_, triggers_, frames_;
+  engine::Params initial_params_;  // run.json records the parameters the run started with
+  engine::RealArray x0_, y0_;
+  std::size_t events_written_ = 0, triggers_written_ = 0;
+  std::int64_t quiet_since_row_ = 0;
+  std::int64_t last_triggered_ = 0;
+  double next_frame_ = 0;
+  std::int64_t last_flush_ns_ = 0;
+};
+
+}  // namespace rainslide::exporter

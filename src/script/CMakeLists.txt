@@ -1,0 +1,14 @@
+# The Lua scenario layer: sandboxed Lua 5.4, the scenario API, the schedule of callbacks.
+add_library(rainslide_script
+  script_error.cpp
+  context.cpp
+  sandbox.cpp
+  execution.cpp
+  prelude.cpp
+  bind_setup.cpp
+  bind_schedule.cpp
+  bind_state.cpp
+  bind_control.cpp
+  scenario.cpp)
+target_include_directories(rainslide_script PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(rainslide_script PUBLIC rainslide_engine PkgConfig::LUA)

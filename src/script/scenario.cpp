@@ -1,0 +1,265 @@
+// Scenario: loads a script into its sandbox and runs its callbacks at the right simulation times.
+#include "script/scenario.hpp"
+
+#include <algorithm>
+
+#include "engine/param_table.hpp"
+#include "script/context.hpp"
+#include "script/bindings.hpp"
+#include "script/execution.hpp"
+#include "script/sandbox.hpp"
+
+namespace rainslide::script {
+namespace {
+
+// Attaches the simulation for the duration of one call.
+class SimulationScope {
+ public:
+  SimulationScope(Context& c, engine::Simulation& sim) : c_(c) { c_.sim = &sim; }
+  ~SimulationScope() { c_.sim = nullptr; }
+  SimulationScope(const SimulationScope&) = delete;
+  SimulationScope& operator=(const SimulationScope&) = delete;
+
+ private:
+  Context& c_;
+};
+
+StepRequests take_requests(Context& c) {
+  StepRequests out = std::move(c.pending);
+  c.pending = StepRequests{};
+  return out;
+}
+
+// A time counts as reached when the clock is within a thousandth of a step of it, so that
+// accumulated rounding of the clock (t = 0.01 + 0.01 + ...) never costs a whole step.
+bool reached(const Context& c, Clock clock, double time) {
+  return c.now(clock) >= time - 1e-3 * c.sim->params().dt;
+}
+
+Task make_task(TaskKind kind, int ref, const Site& site) {
+  Task task;
+  task.kind = kind;
+  task.ref = ref;
+  task.site = site;
+  return task;
+}
+
+void run_handlers(Context& c, std::vector<Handler> Context::*list, TaskKind kind,
+                  std::size_t event) {
+  const std::size_t count = (c.*list).size();  // handlers added now run from the next step
+  for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
+    Task task = make_task(kind, (c.*list)[k].ref, (c.*list)[k].site);
+    task.event = event;
+    run_task(c, task);
+  }
+}
+
+void run_events(Context& c) {
+  const auto& events = c.sim->events();
+  while (c.events_started < events.size() && !c.pending.stop) {
+    const std::size_t index = c.events_started++;
+    run_handlers(c, &Context::on_event_start, TaskKind::kEvent, index);
+  }
+  while (c.events_ended < c.events_started && !events[c.events_ended].ongoing() &&
+         !c.pending.stop) {
+    const std::size_t index = c.events_ended++;
+    run_handlers(c, &Context::on_event_end, TaskKind::kEvent, index);
+  }
+}
+
+void run_timers(Context& c) {
+  // Due timers in order of due time, then of registration.
+  std::vector<std::size_t> due;
+  for (std::size_t k = 0; k < c.timers.size(); ++k)
+    if (!c.timers[k].done && reached(c, c.timers[k].clock, c.timers[k].next)) due.push_back(k);
+  std::stable_sort(due.begin(), due.end(),
+                   [&](std::size_t a, std::size_t b) { return c.timers[a].next < c.timers[b].next; });
+  for (const std::size_t k : due) {
+    if (c.pending.stop) return;
+    Timer& timer = c.timers[k];
+    const int ref = timer.ref;
+    const Site site = timer.site;
+    if (timer.interval > 0) {
+      // Next multiple of the interval after now (one call per step at most).
+      do {
+        ++timer.count;
+        timer.next = timer.start + static_cast<double>(timer.count + 1) * timer.interval;
+      } while (reached(c, timer.clock, timer.next));
+    } else {
+      timer.done = true;  // consumed before it runs: an error does not repeat it
+    }
+    if (ref == LUA_NOREF) {
+      c.sim->apply(engine::SetRainIntensity{0.0});  // a preset's rain stop (sim1b)
+      continue;
+    }
+    Task task = make_task(TaskKind::kCall, ref, site);
+    run_task(c, task);
+  }
+}
+
+void run_watches(Context& c) {
+  const std::size_t count = c.watches.size();
+  for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
+    if (c.watches[k].done) continue;
+    Task condition = make_task(TaskKind::kCondition, c.watches[k].condition, c.watches[k].site);
+    run_task(c, condition);
+    if (!condition.truthy) continue;
+    c.watches[k].done = true;
+    Task action = make_task(TaskKind::kCall, c.watches[k].action, c.watches[k].site);
+    run_task(c, action);
+  }
+}
+
+bool lesson_ready(Context& c, std::size_t k) {
+  const auto& events = c.sim->events();
+  const Lesson& lesson = c.lessons[k];
+  switch (lesson.wait) {
+    case Wait::kNotStarted: return true;
+    case Wait::kTime: return reached(c, lesson.clock, lesson.until);
+    case Wait::kEventStart: return events.size() > lesson.events;
+    case Wait::kEventEnd: return ended_events(events) > lesson.events;
+    case Wait::kCondition: {
+      Task condition = make_task(TaskKind::kCondition, lesson.condition, lesson.site);
+      run_task(c, condition);  // may register more lessons: index again afterwards
+      if (!condition.truthy) return false;
+      luaL_unref(c.L, LUA_REGISTRYINDEX, c.lessons[k].condition);
+      c.lessons[k].condition = LUA_NOREF;
+      return true;
+    }
+    case Wait::kFinished: return false;
+  }
+  return false;
+}
+
+void run_lessons(Context& c) {
+  const std::size_t count = c.lessons.size();
+  for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
+    if (c.lessons[k].wait == Wait::kFinished) continue;
+    if (!lesson_ready(c, k)) continue;
+    resume_lesson(c, k);
+  }
+}
+
+// Drops finished one-shot entries (their functions are released).
+void compact(Context& c) {
+  auto timer_done = [&](const Timer& t) {
+    if (t.done && t.ref != LUA_NOREF) luaL_unref(c.L, LUA_REGISTRYINDEX, t.ref);
+    return t.done;
+  };
+  c.timers.erase(std::remove_if(c.timers.begin(), c.timers.end(), timer_done), c.timers.end());
+  auto watch_done = [&](const Watch& w) {
+    if (w.done) {
+      luaL_unref(c.L, LUA_REGISTRYINDEX, w.condition);
+      luaL_unref(c.L, LUA_REGISTRYINDEX, w.action);
+    }
+    return w.done;
+  };
+  c.watches.erase(std::remove_if(c.watches.begin(), c.watches.end(), watch_done), c.watches.end());
+  c.lessons.erase(std::remove_if(c.lessons.begin(), c.lessons.end(),
+                                 [](const Lesson& l) { return l.wait == Wait::kFinished; }),
+                  c.lessons.end());
+}
+
+std::unique_ptr<Context> make_context(const ScenarioOptions& options, std::string chunk_name) {
+  auto c = std::make_unique<Context>();
+  c->options = options;
+  c->params = engine::preset("default");
+  if (options.seed) c->params.seed = *options.seed;
+  c->rng = engine::Rng(c->params.seed, engine::kScriptStream);
+  c->chunk_name = "@" + chunk_name;
+  c->name = std::filesystem::path(chunk_name).stem().string();
+  c->script_dir = std::filesystem::path(chunk_name).parent_path();
+  return c;
+}
+
+void run_top_level(Context& c) {
+  open_sandbox(c);
+  Task task = make_task(TaskKind::kChunk, LUA_NOREF, Site{c.display_name(), 0});
+  run_task(c, task);
+  try {
+    engine::validate(c.params);
+  } catch (const std::invalid_argument& e) {
+    throw ScriptError(e.what(), c.display_name(), 0, "");
+  }
+}
+
+}  // namespace
+
+Scenario::Scenario(std::unique_ptr<Context> context) : context_(std::move(context)) {}
+Scenario::~Scenario() = default;
+
+std::unique_ptr<Scenario> Scenario::load(const std::filesystem::path& file,
+                                         const ScenarioOptions& options) {
+  auto c = make_context(options, file.string());
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw ScriptError("cannot open the scenario file (no such file)", file.string(), 0, "");
+  c->source = file.string();
+  c->from_file = true;
+  run_top_level(*c);
+  return std::unique_ptr<Scenario>(new Scenario(std::move(c)));
+}
+
+std::unique_ptr<Scenario> Scenario::load_string(const std::string& code,
+                                                const std::string& chunk_name,
+                                                const ScenarioOptions& options) {
+  auto c = make_context(options, chunk_name);
+  c->source = code;
+  run_top_level(*c);
+  return std::unique_ptr<Scenario>(new Scenario(std::move(c)));
+}
+
+engine::Params Scenario::params() const {
+  engine::Params p = context_->params;
+  if (context_->options.seed) p.seed = *context_->options.seed;
+  return p;
+}
+
+std::string Scenario::name() const { return context_->name; }
+double Scenario::until() const { return context_->until; }
+
+void Scenario::attach(engine::Simulation& sim) {
+  Context& c = *context_;
+  SimulationScope scope(c, sim);
+  c.phase = Phase::kRunning;
+  c.rng = engine::Rng(sim.params().seed, engine::kScriptStream);
+  c.events_started = c.events_ended = 0;
+  const auto paints = std::move(c.paints);
+  c.paints.clear();
+  for (const DeferredPaint& paint : paints) {
+    Task task = make_task(TaskKind::kPaint, paint.ref, paint.site);
+    task.field = paint.field;
+    run_task(c, task);
+    luaL_unref(c.L, LUA_REGISTRYINDEX, paint.ref);
+  }
+  run_handlers(c, &Context::on_start, TaskKind::kCall, 0);
+  const std::size_t count = c.lessons.size();
+  for (std::size_t k = 0; k < count; ++k)
+    if (c.lessons[k].wait == Wait::kNotStarted) resume_lesson(c, k);
+  compact(c);
+}
+
+StepRequests Scenario::after_step(engine::Simulation& sim) {
+  Context& c = *context_;
+  SimulationScope scope(c, sim);
+  if (c.phase == Phase::kSetup) c.phase = Phase::kRunning;
+  run_events(c);
+  if (!c.pending.stop) run_timers(c);
+  if (!c.pending.stop) run_watches(c);
+  if (!c.pending.stop) run_handlers(c, &Context::on_step, TaskKind::kCall, 0);
+  if (!c.pending.stop) run_lessons(c);
+  compact(c);
+  return take_requests(c);
+}
+
+StepRequests Scenario::run_line(engine::Simulation& sim, const std::string& code) {
+  Context& c = *context_;
+  SimulationScope scope(c, sim);
+  Task task = make_task(TaskKind::kLine, LUA_NOREF, Site{"(console)", 1});
+  task.code = &code;
+  run_task(c, task);
+  if (!task.text.empty()) c.say(task.text);
+  return take_requests(c);
+}
+
+}  // namespace rainslide::script

@@ -1,0 +1,84 @@
+// A scenario script: sandboxed Lua 5.4 that sets parameters and schedules what happens in a run.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/params.hpp"
+#include "engine/simulation.hpp"
+#include "script/script_error.hpp"
+
+namespace rainslide::script {
+
+struct Context;  // the interpreter and its schedule (script/context.hpp, internal)
+
+struct ScenarioOptions {
+  // The app's own lua/ folder. require("x") looks for <lua_dir>/x.lua, then x.lua in the
+  // scenario's own folder; nothing else. Empty: only the scenario's folder.
+  std::filesystem::path lua_dir;
+  // Lua VM instructions allowed per callback run (and for the top level, and per ':' line).
+  std::uint64_t instruction_budget = 100'000'000;
+  // [bytes] cap on everything the interpreter allocates.
+  std::size_t memory_limit = 64u << 20;
+  // Overrides the script's seed (the run's Params::seed and math.random).
+  std::optional<std::uint64_t> seed;
+};
+
+struct ExportRequest {
+  std::string kind;  // "csv" or "plots"
+  std::string name;  // as the script gave it (letters, digits, '_', '-', '.'); may be empty
+};
+
+// What the script asked of the app since the last call, in order.
+struct StepRequests {
+  std::vector<std::string> messages;  // say()/print() output and ':' line results
+  bool pause = false;                 // pause()
+  std::vector<ExportRequest> exports; // export.csv() / export.plots()
+  bool stop = false;                  // stop(): end the run
+};
+
+class Scenario {
+ public:
+  // Loads (text only) and runs the top level, which sets parameters and registers callbacks.
+  // Throws ScriptError (syntax, run-time, parameter, budget or memory errors).
+  static std::unique_ptr<Scenario> load(const std::filesystem::path& file,
+                                        const ScenarioOptions& options);
+  // Same from a string; chunk_name is what messages show as the file (e.g. "scenarios/x.lua").
+  static std::unique_ptr<Scenario> load_string(const std::string& code,
+                                               const std::string& chunk_name,
+                                               const ScenarioOptions& options);
+  ~Scenario();
+  Scenario(const Scenario&) = delete;
+  Scenario& operator=(const Scenario&) = delete;
+
+  // Parameters after the top level: the preset (or defaults) plus the script's set{} calls,
+  // with options.seed applied. Valid (engine::validate passed).
+  [[nodiscard]] engine::Params params() const;
+  // scenario{ name = ... }, or the file stem.
+  [[nodiscard]] std::string name() const;
+  // [time] scenario{ horizon = ... } on the rain clock; 3000 when the script does not say.
+  [[nodiscard]] double until() const;
+
+  // The simulation now exists (built from params(), possibly with overrides): applies paint()
+  // calls made at the top level, runs on_start callbacks and starts lessons up to their first
+  // wait. Requests they make are returned by the next after_step(). Throws ScriptError.
+  void attach(engine::Simulation& sim);
+  // Call after every engine step: runs everything due, in this order: on_event callbacks
+  // (starts, then ends), at/every timers in time order, when() conditions, on_step callbacks,
+  // lessons whose wait is over. Throws ScriptError on the first failing callback; the rest of
+  // that step's callbacks are skipped and requests made so far come with the next call.
+  StepRequests after_step(engine::Simulation& sim);
+  // Runs one line of Lua (the UI's ':' line) in the scenario's environment; an expression's
+  // value comes back as a message. Throws ScriptError (file "(console)").
+  StepRequests run_line(engine::Simulation& sim, const std::string& code);
+
+ private:
+  explicit Scenario(std::unique_ptr<Context> context);
+  std::unique_ptr<Context> context_;
+};
+
+}  // namespace rainslide::script

@@ -1,0 +1,15 @@
+# Pure functions over arrays: histograms, fits, event statistics. No I/O. Depends on Eigen only.
+add_library(rainslide_stats
+  insufficient_data.cpp
+  validation.cpp
+  descriptive.cpp
+  normal.cpp
+  least_squares.cpp
+  optimize.cpp
+  histogram.cpp
+  fit_exponential.cpp
+  fit_lognormal.cpp
+  fit_power_law.cpp
+  event_statistics.cpp)
+target_include_directories(rainslide_stats PUBLIC "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(rainslide_stats PUBLIC Eigen3::Eigen)

@@ -1,0 +1,347 @@
+// Each scenario API call exercised from Lua snippets, checked against the engine's own state.
+#include <cmath>
+
+#include "engine/param_table.hpp"
+#include "script_test_support.hpp"
+
+using rainslide::script::Scenario;
+using namespace rainslide::script::testing;
+
+TEST_CASE("scenario{} names the run, picks a preset, a horizon and a seed") {
+  auto s = Scenario::load_string(
+      R"(scenario { name = "demo", preset = "sim3", horizon = 123, seed = 99 })",
+      "scenarios/x.lua", test_options());
+  CHECK(s->name() == "demo");
+  CHECK(s->until() == 123);
+  CHECK(s->params().seed == 99);
+  CHECK(s->params().static_friction_dry == 0.85);
+}
+
+TEST_CASE("without scenario{} the name is the file stem and the horizon 3000") {
+  auto s = Scenario::load_string("", "scenarios/my_lesson.lua", test_options());
+  CHECK(s->name() == "my_lesson");
+  CHECK(s->until() == 3000);
+  CHECK(s->params().cohesion == rainslide::engine::Params{}.cohesion);
+}
+
+TEST_CASE("the seed option overrides the script's seed") {
+  auto options = test_options();
+  options.seed = 5;
+  auto s = Scenario::load_string("scenario { seed = 7 }\nset { seed = 8 }", "s.lua", options);
+  CHECK(s->params().seed == 5);
+}
+
+TEST_CASE("set{} at the top level sets parameters of every kind") {
+  auto s = Scenario::load_string(
+      R"(set { slope_angle = 30, grid_nx = 7, time_scale_separation = false, rain_mode = "additive" })",
+      "s.lua", test_options());
+  const auto p = s->params();
+  CHECK(p.slope_angle == 30);
+  CHECK(p.grid_nx == 7);
+  CHECK(p.time_scale_separation == false);
+  CHECK(p.rain_mode == rainslide::engine::RainMode::kAdditive);
+}
+
+TEST_CASE("param() reads parameters at the top level and during the run") {
+  Run run(std::string(kSmall) + R"(
+set { slope_angle = 33 }
+say(tostring(param("slope_angle")))
+say(param("lateral"))
+on_start(function() set { slope_angle = 41 }; say(tostring(param("slope_angle"))) end)
+)");
+  run.steps(1);
+  REQUIRE(run.messages.size() == 3);
+  CHECK(run.messages[0] == "33.0");
+  CHECK(run.messages[1] == "open");
+  CHECK(run.messages[2] == "41.0");
+  CHECK(run.sim->params().slope_angle == 41);
+}
+
+TEST_CASE("set{} during the run applies several runtime parameters in a working order") {
+  // Lowering both dry and wet friction below the old wet value needs the wet one first.
+  Run run(std::string(kSmall) + R"(
+at(0.02, function() set { static_friction_dry = 0.6, static_friction_wet = 0.5,
+                          dynamic_friction_dry = 0.4, dynamic_friction_wet = 0.3 } end)
+)");
+  run.steps(3);
+  CHECK(run.sim->params().static_friction_dry == 0.6);
+  CHECK(run.sim->params().static_friction_wet == 0.5);
+  CHECK(run.sim->params().dynamic_friction_wet == 0.3);
+}
+
+TEST_CASE("rain() sets the intensity; at the top level it is the initial value") {
+  Run run(std::string(kSmall) + "rain(0.5)\nat(0.03, function() rain(0) end)");
+  CHECK(run.sim->params().rain_intensity == 0.5);
+  run.steps(2);
+  CHECK(run.sim->params().rain_intensity == 0.5);
+  run.steps(1);
+  CHECK(run.sim->params().rain_intensity == 0);
+}
+
+TEST_CASE("hyetograph{} is a step function of the rain clock") {
+  Run run(std::string(kSmall) + "hyetograph { {0, 2}, {0.05, 0.5}, {0.1, 0} }");
+  CHECK(run.sim->params().rain_intensity == 2);
+  run.steps(4);
+  CHECK(run.sim->params().rain_intensity == 2);
+  run.steps(1);  // rain_time 0.05
+  CHECK(run.sim->params().rain_intensity == 0.5);
+  run.steps(5);
+  CHECK(run.sim->params().rain_intensity == 0);
+}
+
+TEST_CASE("at() runs once at the first step whose rain time reaches t") {
+  Run run(std::string(kSmall) + R"(at(0.05, function() say("%d %.2f", clock.step, clock.rain) end))");
+  run.steps(10);
+  REQUIRE(run.messages.size() == 1);
+  CHECK(run.messages[0] == "5 0.05");
+}
+
+TEST_CASE("at() on the dynamics clock") {
+  Run run(std::string(kSmall) + R"(at(0.03, function() say("%d", clock.step) end, "dynamics"))");
+  run.steps(5);
+  REQUIRE(run.messages.size() == 1);
+  CHECK(run.messages[0] == "3");
+}
+
+TEST_CASE("every() runs at each multiple of the interval") {
+  Run run(std::string(kSmall) + R"(every(0.03, function() say("%d", clock.step) end))");
+  run.steps(10);
+  CHECK(run.messages == std::vector<std::string>{"3", "6", "9"});
+}
+
+TEST_CASE("when() runs its action once, the first time the condition holds") {
+  Run run(std::string(kSmall) + R"(when(function() return clock.step >= 4 end, function() say("now %d", clock.step) end))");
+  run.steps(10);
+  CHECK(run.messages == std::vector<std::string>{"now 4"});
+}
+
+TEST_CASE("on_step() runs after every step; on_start() before the first") {
+  Run run(std::string(kSmall) + R"(
+on_start(function() say("start %d", clock.step) end)
+on_step(function() say("step %d", clock.step) end))");
+  run.steps(2);
+  CHECK(run.messages == std::vector<std::string>{"start 0", "step 1", "step 2"});
+}
+
+TEST_CASE("on_event() sees each avalanche start and end with its record") {
+  // Dry sand (no cohesion) on a slope steeper than the dry friction: it slides at once.
+  Run run(R"(
+set { grid_nx = 3, grid_ny = 3, cohesion = 0, cohesion_noise = 0, slope_angle = 60, toe = 5, slope_length = 12 }
+on_event("start", function(ev) say("start %d %d", ev.id, ev.first_particle) end)
+on_event("end", function(ev) say("end %d %s %d", ev.id, tostring(ev.ongoing), ev.particles) end)
+)");
+  run.steps(3000);
+  REQUIRE(!run.sim->events().empty());
+  const auto& first = run.sim->events().front();
+  REQUIRE(run.messages.size() >= 1);
+  CHECK(run.messages[0] == "start 0 " + std::to_string(first.first_particle));
+  if (!first.ongoing()) {
+    REQUIRE(run.messages.size() >= 2);
+    CHECK(run.messages[1] == "end 0 false " + std::to_string(first.particles));
+  }
+}
+
+TEST_CASE("a lesson waits on the clock, on conditions and for steps") {
+  Run run(std::string(kSmall) + R"(
+lesson(function()
+  say("begin %d", clock.step)
+  wait_until(0.03)
+  say("until %d", clock.step)
+  wait(0.02)
+  say("wait %d", clock.step)
+  wait_for(function() return clock.step >= 8 end)
+  say("for %d", clock.step)
+  coroutine.yield()
+  say("yield %d", clock.step)
+  pause()
+end))");
+  run.steps(12);
+  CHECK(run.messages ==
+        std::vector<std::string>{"begin 0", "until 3", "wait 5", "for 8", "yield 9"});
+  CHECK(run.pauses == 1);
+}
+
+TEST_CASE("wait_event() returns the avalanche that started") {
+  Run run(R"(
+set { grid_nx = 2, grid_ny = 2, cohesion = 0, cohesion_noise = 0, slope_angle = 60 }
+lesson(function()
+  local ev = wait_event()
+  say("event %d at %.2f", ev.id, ev.trigger_time)
+  stop()
+end))");
+  run.steps(100);
+  REQUIRE(run.stopped);
+  REQUIRE(!run.sim->events().empty());
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "event 0 at %.2f", run.sim->events()[0].trigger_time);
+  CHECK(run.messages == std::vector<std::string>{expected});
+}
+
+TEST_CASE("clock and state read the simulation's observables") {
+  Run run(std::string(kSmall) + R"(
+on_step(function()
+  say("%d %.17g %.17g %.17g %d %d %d", clock.step, clock.rain, clock.dynamics, state.total_water,
+      state.moving, state.left, state.particles)
+end))");
+  run.steps(3);
+  const auto& o = run.sim->observables();
+  char expected[256];
+  std::snprintf(expected, sizeof expected, "%d %.17g %.17g %.17g %d %d %d", 3, o.rain_time,
+                o.dynamics_time, o.total_water, o.moving, o.left, 16);
+  CHECK(run.messages.back() == expected);
+  CHECK(run.line("state.mean_static_friction") ==
+        run.line("string.format('%.10g', state.mean_static_friction)"));
+  CHECK(std::stod(run.line("state.kinetic_energy")) == o.kinetic_energy);
+  CHECK(std::stod(run.line("clock.dt")) == run.sim->params().dt);
+}
+
+TEST_CASE("particle(id) gives position, velocity, masses, status and factor of safety") {
+  Run run{std::string(kSmall)};
+  run.steps(2);
+  const int id = 5;
+  const auto& p = run.sim->particles();
+  CHECK(std::stod(run.line("particle(5).x")) == p.x[id]);
+  CHECK(std::stod(run.line("particle(5).y")) == p.y[id]);
+  CHECK(run.line("particle(5).water") == run.line(std::string("string.format('%.10g', ") +
+                                                   "particle(5).total_mass - particle(5).mass)"));
+  CHECK(run.line("particle(5).status") == "resting");
+  CHECK(run.line("particle(5).moving") == "false");
+  CHECK(std::abs(std::stod(run.line("particle(5).factor_of_safety")) - run.sim->factor_of_safety(id)) <
+        1e-9 * run.sim->factor_of_safety(id));
+  CHECK(run.line("particle(5).id") == "5");
+}
+
+TEST_CASE("events() lists the catalog; last_event() the newest; triggers() every trigger") {
+  Run run(R"(set { grid_nx = 2, grid_ny = 2, cohesion = 0, cohesion_noise = 0, slope_angle = 60 })");
+  CHECK(run.line("#events()") == "0");
+  CHECK(run.line("last_event()") == "nil");
+  run.steps(50);
+  const auto& events = run.sim->events();
+  REQUIRE(!events.empty());
+  CHECK(run.line("#events()") == std::to_string(events.size()));
+  CHECK(run.line("events()[1].first_particle") == std::to_string(events[0].first_particle));
+  CHECK(run.line("last_event().id") == std::to_string(events.back().id));
+  CHECK(run.line("#triggers()") == std::to_string(run.sim->triggers().size()));
+}
+
+TEST_CASE("paint() sets a surface field from a function of (x, y, old value)") {
+  Run run(R"(
+set { grid_nx = 2, grid_ny = 2, slope_length = 4, slope_width = 3 }
+paint("cohesion", function(x, y) return x + 10 * y end)
+)");
+  const auto& c = run.sim->surface().cohesion;
+  REQUIRE(c.rows() == 4);
+  REQUIRE(c.cols() == 3);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 3; ++j) CHECK(c(i, j) == (i + 0.5) + 10 * (j + 0.5));
+  const double before = run.sim->surface().friction_factor(1, 1);
+  run.line("paint('friction_factor', function(x, y, old) if x < 2 then return old * 2 end end)");
+  CHECK(run.sim->surface().friction_factor(1, 1) == before * 2);
+}
+
+TEST_CASE("say, print, pause, stop and export reach the app") {
+  Run run(std::string(kSmall) + R"(
+at(0.01, function()
+  say("plain")
+  say("%d-%s", 4, "x")
+  print("a", 1, true, nil)
+  export.csv()
+  export.plots("fig_5")
+  export:csv("again")
+  pause()
+end)
+at(0.02, function() stop() end)
+at(0.03, function() say("never") end))");
+  run.steps(10);
+  CHECK(run.messages == std::vector<std::string>{"plain", "4-x", "a\t1\ttrue\tnil"});
+  REQUIRE(run.exports.size() == 3);
+  CHECK(run.exports[0].kind == "csv");
+  CHECK(run.exports[0].name.empty());
+  CHECK(run.exports[1].kind == "plots");
+  CHECK(run.exports[1].name == "fig_5");
+  CHECK(run.exports[2].name == "again");
+  CHECK(run.pauses == 1);
+  CHECK(run.stopped);
+  CHECK(run.sim->observables().step == 2);
+}
+
+TEST_CASE("analytic.trigger_time is Eq. 18 for the current or given parameters") {
+  Run run{std::string(kSmall)};
+  const double a = 40 * M_PI / 180;
+  const double m = 0.01, g = 9.81, c = 0.01, mu0 = 1.15, mu_inf = 0.45, w0 = 0.01;
+  const double expected =
+      -std::log((std::tan(a) - c / (m * g * std::cos(a)) - mu_inf) / (mu0 - mu_inf)) / w0;
+  const double got = std::stod(run.line(
+      "string.format('%.17g', analytic.trigger_time{ slope_angle = 40, mass = 0.01, cohesion = 0.01,"
+      " static_friction_dry = 1.15, static_friction_wet = 0.45, lubrication_rate = 0.01 })"));
+  CHECK(std::abs(got - expected) < 1e-9 * expected);
+}
+
+TEST_CASE("require finds the app's modules and the scenario's own folder") {
+  Run run(std::string(kSmall) + R"(
+local storms = require "storms"
+hyetograph(storms.storm{ start = 0.02, duration = 0.03, intensity = 3 })
+say(tostring(require("storms") == storms))
+)");
+  CHECK(run.sim->params().rain_intensity == 0);
+  run.steps(2);
+  CHECK(run.messages == std::vector<std::string>{"true"});  // top-level messages come with step 1
+  CHECK(run.sim->params().rain_intensity == 3);
+  run.steps(3);
+  CHECK(run.sim->params().rain_intensity == 0);
+  // Modules next to the scenario are found too (narrate lives in lua/, found first).
+  auto s = Scenario::load_string("local m = require 'narrate'; assert(type(m.events) == 'function')",
+                                 std::string(RAINSLIDE_SOURCE_DIR) + "/scenarios/x.lua",
+                                 test_options());
+  CHECK(s != nullptr);
+}
+
+TEST_CASE("math.random is seeded from the scenario seed, with the engine's generator") {
+  auto draw = [](std::uint64_t seed) {
+    auto options = test_options();
+    options.seed = seed;
+    Run run(std::string(kSmall) + "on_start(function() say('%.17g %d', math.random(), math.random(1, 6)) end)",
+            "s.lua", options);
+    run.steps(1);
+    return run.messages.at(0);
+  };
+  CHECK(draw(3) == draw(3));
+  CHECK(draw(3) != draw(4));
+  // Independent truth: the first uniform of Rng(seed, kScriptStream).
+  rainslide::engine::Rng rng(3, rainslide::engine::kScriptStream);
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "%.17g", static_cast<double>(rng.next() >> 11) * 0x1.0p-53);
+  CHECK(draw(3).rfind(expected, 0) == 0);
+}
+
+TEST_CASE("same script and seed give the same run") {
+  const std::string code = std::string(kSmall) + R"(
+set { cohesion = 0.001 }
+every(0.5, function()
+  local t = { b = 1, a = 2, c = 3, [1] = 0, z = math.random() }
+  local keys = {}
+  for k in pairs(t) do keys[#keys + 1] = tostring(k) end
+  say(table.concat(keys, ","))
+  rain(math.random() * 2)
+end)
+paint("cohesion", function(x, y, c) return c * (0.5 + math.random()) end))";
+  auto run_once = [&] {
+    Run run(code);
+    run.steps(300);
+    return std::make_pair(run.messages, run.sim->observables().total_water);
+  };
+  const auto a = run_once(), b = run_once();
+  CHECK(a.first == b.first);
+  CHECK(a.second == b.second);
+  CHECK(a.first.at(0) == "1,a,b,c,z");
+}
+
+TEST_CASE("the ':' line runs statements and shows expressions") {
+  Run run(std::string(kSmall) + "answer = 41");
+  CHECK(run.line("answer + 1") == "42");
+  CHECK(run.line("x = 3") == "");
+  CHECK(run.line("x") == "3");
+  CHECK(run.line("{1, 2, name = 'a'}") == "{1, 2, name = \"a\"}");
+  run.line("set { slope_angle = 30 }");
+  CHECK(run.sim->params().slope_angle == 30);
+}
