@@ -105,23 +105,19 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   }
 }
 
-template <class Kernel>
-Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_energy) {
-  // Half shell (Fig. 2b): the cell itself plus four of its eight neighbours.
+// Verlet list (Verlet 1967) over the cell list: every pair closer than cutoff + skin, found
+// with the half shell of Fig. 2b, kept until some particle has moved half a skin.
+void CellList::make_pairs(const Domain& domain, Real reach) {
   constexpr int kShell[4][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}};
-  const Real rc2 = kernel.rc2;
-  Real energy = 0;
-  auto interact = [&](int a, int b, Real shift_x, Real shift_y) {
+  const Real reach2 = reach * reach;
+  pair_a_.clear();
+  pair_b_.clear();
+  auto consider = [&](int a, int b, Real shift_x, Real shift_y) {
     const Real dx = px_[b] + shift_x - px_[a];
     const Real dy = py_[b] + shift_y - py_[a];
-    const Real r2 = dx * dx + dy * dy;
-    if (r2 >= rc2) return;
-    const Real f = kernel.force_over_r(r2);
-    fx_[a] -= f * dx;
-    fy_[a] -= f * dy;
-    fx_[b] += f * dx;
-    fy_[b] += f * dy;
-    if (want_energy) energy += kernel.energy(r2);
+    if (dx * dx + dy * dy >= reach2) return;
+    pair_a_.push_back(a);
+    pair_b_.push_back(b);
   };
   for (int cx = 0; cx < ncx_; ++cx) {
     for (int cy = 0; cy < ncy_; ++cy) {
@@ -129,7 +125,7 @@ Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_e
       const int begin = cell_start_[c], end = cell_start_[c + 1];
       if (begin == end) continue;
       for (int a = begin; a < end; ++a)
-        for (int b = a + 1; b < end; ++b) interact(a, b, 0, 0);
+        for (int b = a + 1; b < end; ++b) consider(a, b, 0, 0);
       for (const auto& offset : kShell) {
         int nx = cx + offset[0], ny = cy + offset[1];
         Real shift_x = 0, shift_y = 0;
@@ -146,18 +142,89 @@ Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_e
         const int d = nx * ncy_ + ny;
         const int nbegin = cell_start_[d], nend = cell_start_[d + 1];
         for (int a = begin; a < end; ++a)
-          for (int b = nbegin; b < nend; ++b) interact(a, b, shift_x, shift_y);
+          for (int b = nbegin; b < nend; ++b) consider(a, b, shift_x, shift_y);
       }
     }
+  }
+}
+
+bool CellList::list_valid(const Particles& particles, const Domain& domain, Real cutoff) const {
+  if (order_.empty() || cutoff != cutoff_ || domain.length != domain_.length ||
+      domain.width != domain_.width || domain.periodic_x != domain_.periodic_x ||
+      domain.periodic_y != domain_.periodic_y)
+    return false;
+  const Real limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    const int i = order_[k];
+    if (particles.status[i] == ParticleStatus::kLeft) return false;
+    Real dx = particles.x[i] - x_built_[k], dy = particles.y[i] - y_built_[k];
+    if (domain.periodic_x) dx -= domain.length * std::nearbyint(dx / domain.length);
+    if (domain.periodic_y) dy -= domain.width * std::nearbyint(dy / domain.width);
+    if (dx * dx + dy * dy > limit2) return false;
+  }
+  return true;
+}
+
+template <bool kPeriodicX, bool kPeriodicY, class Kernel>
+Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_energy) {
+  const Real rc2 = kernel.rc2;
+  const Real length = domain.length, width = domain.width;
+  const Real half_length = length / 2, half_width = width / 2;
+  const int* pa = pair_a_.data();
+  const int* pb = pair_b_.data();
+  const Real* px = px_.data();
+  const Real* py = py_.data();
+  Real* fx = fx_.data();
+  Real* fy = fy_.data();
+  Real energy = 0;
+  const std::size_t n = pair_a_.size();
+  for (std::size_t p = 0; p < n; ++p) {
+    const int a = pa[p], b = pb[p];
+    Real dx = px[b] - px[a];
+    Real dy = py[b] - py[a];
+    // Minimum image by comparison: the box is at least three reaches wide.
+    if constexpr (kPeriodicX) dx = dx > half_length ? dx - length : dx < -half_length ? dx + length : dx;
+    if constexpr (kPeriodicY) dy = dy > half_width ? dy - width : dy < -half_width ? dy + width : dy;
+    const Real r2 = dx * dx + dy * dy;
+    if (r2 >= rc2) continue;
+    const Real f = kernel.force_over_r(r2);
+    fx[a] -= f * dx;
+    fy[a] -= f * dy;
+    fx[b] += f * dx;
+    fy[b] += f * dy;
+    if (want_energy) energy += kernel.energy(r2);
   }
   return energy;
 }
 
 Real CellList::compute_forces(Particles& particles, const PairPotential& potential,
                               const Domain& domain, bool want_energy) {
-  build(particles, domain, potential.cutoff);
+  if (!list_valid(particles, domain, potential.cutoff)) {
+    // The skin must leave three cells per periodic direction for the half shell.
+    skin_ = 0.3 * potential.cutoff;
+    const Real reach = potential.cutoff + skin_;
+    if ((domain.periodic_x && domain.length < 3 * reach) ||
+        (domain.periodic_y && domain.width < 3 * reach))
+      skin_ = 0;
+    build(particles, domain, potential.cutoff + skin_);
+    make_pairs(domain, potential.cutoff + skin_);
+    x_built_ = px_;
+    y_built_ = py_;
+    cutoff_ = potential.cutoff;
+    domain_ = domain;
+  } else {
+    for (std::size_t k = 0; k < order_.size(); ++k) {
+      px_[k] = particles.x[order_[k]];
+      py_[k] = particles.y[order_[k]];
+    }
+  }
+  std::fill(fx_.begin(), fx_.end(), 0);
+  std::fill(fy_.begin(), fy_.end(), 0);
   const Real energy = with_kernel(potential, [&](const auto& k) {
-    return pair_loop(k, domain, want_energy);
+    if (domain.periodic_x && domain.periodic_y) return pair_loop<true, true>(k, domain, want_energy);
+    if (domain.periodic_x) return pair_loop<true, false>(k, domain, want_energy);
+    if (domain.periodic_y) return pair_loop<false, true>(k, domain, want_energy);
+    return pair_loop<false, false>(k, domain, want_energy);
   });
   particles.fx.setZero();
   particles.fy.setZero();

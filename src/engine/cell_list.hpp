@@ -25,8 +25,9 @@ struct Domain {
   bool periodic_x = false, periodic_y = false;
 };
 
-// Particles that have left the slope are not in the list. The list keeps the particles in cell
-// order in contiguous scratch arrays so the pair loop reads memory sequentially.
+// Particles that have left the slope are not in the list. The particles are kept in cell order
+// in contiguous scratch arrays, and the pairs within cutoff + skin in a Verlet list that is
+// rebuilt only when a particle has moved half a skin or left.
 class CellList {
  public:
   // Rebuilds for the current positions and computes interaction forces into particles.fx/fy.
@@ -35,8 +36,10 @@ class CellList {
                       bool want_energy);
 
  private:
-  void build(const Particles& particles, const Domain& domain, Real cutoff);
-  template <class Kernel>
+  void build(const Particles& particles, const Domain& domain, Real reach);
+  void make_pairs(const Domain& domain, Real reach);
+  [[nodiscard]] bool list_valid(const Particles& particles, const Domain& domain, Real cutoff) const;
+  template <bool kPeriodicX, bool kPeriodicY, class Kernel>
   Real pair_loop(const Kernel& kernel, const Domain& domain, bool want_energy);
 
   int ncx_ = 0, ncy_ = 0;
@@ -45,6 +48,10 @@ class CellList {
   std::vector<int> order_;         // particle ids in cell order
   std::vector<Real> px_, py_, fx_, fy_;  // gathered positions and forces, in cell order
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
+  std::vector<int> pair_a_, pair_b_;     // Verlet list: gathered indices of pairs within reach
+  std::vector<Real> x_built_, y_built_;  // positions when the list was built
+  Real skin_ = 0, cutoff_ = 0;
+  Domain domain_;
 };
 
 // O(N^2) reference: same forces, every pair with the minimum image. For tests.

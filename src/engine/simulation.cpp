@@ -62,6 +62,8 @@ void Simulation::initialise() {
   const int n = particles_.size();
   for (RealArray* a : {&factor_, &cohesion_, &g_sin_, &g_cos_, &rest_fx_, &rest_fy_})
     a->setZero(n);
+  local_x_.setZero(n);
+  local_y_.setZero(n);
   perturbed_flag_.assign(static_cast<std::size_t>(n), 0);
   movers_.clear();
   left_count_ = 0;
@@ -90,12 +92,24 @@ void Simulation::derive() {
 
 // What the surface and the slope give under particle i: beyond the toe the ground is flat.
 void Simulation::refresh_local(int i) {
+  local_x_[i] = particles_.x[i];
+  local_y_[i] = particles_.y[i];
   const int cx = surface_.cell_x(particles_.x[i]), cy = surface_.cell_y(particles_.y[i]);
   factor_[i] = surface_.friction_factor(cx, cy);
   cohesion_[i] = surface_.cohesion(cx, cy);
   const bool flat = params_.toe >= 0 && particles_.x[i] > params_.toe;
   g_sin_[i] = flat ? 0 : derived_.g_sin;
   g_cos_[i] = flat ? params_.gravity : derived_.g_cos;
+}
+
+// After a move: only what changes when the particle crosses a surface cell or the toe.
+void Simulation::refresh_local_if_moved(int i) {
+  const Real x = particles_.x[i], y = particles_.y[i];
+  const Real inv_cell = 1 / surface_.cell;
+  const bool same_cell = std::floor(x * inv_cell) == std::floor(local_x_[i] * inv_cell) &&
+                         std::floor(y * inv_cell) == std::floor(local_y_[i] * inv_cell);
+  const bool toe_crossed = params_.toe >= 0 && ((x > params_.toe) != (local_x_[i] > params_.toe));
+  if (!same_cell || toe_crossed) refresh_local(i);
 }
 
 PairPotential Simulation::pair_potential() const { return potential_; }
@@ -112,12 +126,22 @@ Real Simulation::potential_energy() const {
   return cells.compute_forces(copy, potential_, domain(), true);
 }
 
-// From scratch: the grid, every resting particle's rest force, then the moving contributions.
-void Simulation::rebuild_forces() {
+// The linked cells are not maintained while most particles move (the full pair loop does not
+// need them); they are rebuilt on first use after that.
+void Simulation::ensure_grid() {
+  if (!grid_stale_) return;
   const int n = particles_.size();
   grid_.reset(domain(), params_.cutoff, n);
   for (int i = 0; i < n; ++i)
     if (particles_.status[i] != ParticleStatus::kLeft) grid_.insert(i, particles_.x[i], particles_.y[i]);
+  grid_stale_ = false;
+}
+
+// From scratch: the grid, every resting particle's rest force, then the moving contributions.
+void Simulation::rebuild_forces() {
+  const int n = particles_.size();
+  grid_stale_ = true;
+  ensure_grid();
   for (int i = 0; i < n; ++i)
     if (particles_.status[i] == ParticleStatus::kResting) recompute_rest_force(i);
   all_perturbed_ = true;
@@ -167,6 +191,7 @@ void Simulation::restore_perturbed() {
 
 // Forces at the current positions, Eqs. 6-7, for pairs that involve a moving particle.
 void Simulation::compute_forces_sparse() {
+  ensure_grid();
   restore_perturbed();
   for (int i : movers_) particles_.fx[i] = particles_.fy[i] = 0;
   for (int i : movers_) {
@@ -187,9 +212,13 @@ void Simulation::compute_forces_sparse() {
   }
 }
 
+bool Simulation::bulk_motion() const {
+  return movers_.size() * 8 > static_cast<std::size_t>(particles_.size() - left_count_);
+}
+
 void Simulation::compute_forces() {
   // Many movers: one half-shell pass over all pairs beats neighbourhood queries.
-  if (movers_.size() * 8 > static_cast<std::size_t>(particles_.size() - left_count_)) {
+  if (bulk_motion()) {
     cells_.compute_forces(particles_, potential_, domain(), false);
     for (int i : perturbed_) perturbed_flag_[i] = 0;
     perturbed_.clear();
@@ -326,16 +355,19 @@ void Simulation::step() {
 // Largest sub-step such that no moving particle travels more than max_displacement * sigma:
 // |v| h + |a| h^2 / 2 <= d.
 Real Simulation::substep_limit() const {
-  const Real d = params_.max_displacement * derived_.sigma;
-  Real limit = std::numeric_limits<Real>::infinity();
+  // With the largest speed and acceleration of any mover the bound is conservative for all.
+  Real max_v2 = 0, max_a2 = 0;
   for (int i : movers_) {
     const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-    const Real speed = std::hypot(particles_.vx[i], particles_.vy[i]);
-    const Real accel = std::sqrt(active_force_squared(i, total_mass)) / total_mass;
-    const Real h = 2 * d / (speed + std::sqrt(speed * speed + 2 * accel * d));
-    limit = std::min(limit, h);
+    const Real v2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
+    const Real a2 = active_force_squared(i, total_mass) / (total_mass * total_mass);
+    max_v2 = std::max(max_v2, v2);
+    max_a2 = std::max(max_a2, a2);
   }
-  return limit;
+  const Real d = params_.max_displacement * derived_.sigma;
+  const Real speed = std::sqrt(max_v2), accel = std::sqrt(max_a2);
+  if (speed == 0 && accel == 0) return std::numeric_limits<Real>::infinity();
+  return 2 * d / (speed + std::sqrt(speed * speed + 2 * accel * d));
 }
 
 void Simulation::integrate(Real duration) {
@@ -384,7 +416,7 @@ void Simulation::kick(Real half_step) {
     const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
     Real vx = particles_.vx[i] + (g_sin_[i] + particles_.fx[i] / total_mass) * half_step;
     Real vy = particles_.vy[i] + (particles_.fy[i] / total_mass) * half_step;
-    const Real speed = std::hypot(vx, vy);
+    const Real speed = std::sqrt(vx * vx + vy * vy);
     const Real friction_dv = derived_.dynamic_friction * factor_[i] * g_cos_[i] * half_step;
     if (speed > friction_dv) {
       const Real keep = 1 - friction_dv / speed;
@@ -400,6 +432,7 @@ void Simulation::kick(Real half_step) {
 
 void Simulation::drift(Real step) {
   bool someone_left = false;
+  if (bulk_motion()) grid_stale_ = true;
   for (int i : movers_) {
     particles_.x[i] += particles_.vx[i] * step;
     particles_.y[i] += particles_.vy[i] * step;
@@ -414,7 +447,7 @@ void Simulation::leave(int i) {
   particles_.status[i] = ParticleStatus::kLeft;
   particles_.vx[i] = particles_.vy[i] = 0;
   particles_.fx[i] = particles_.fy[i] = 0;
-  grid_.remove(i);
+  if (!grid_stale_) grid_.remove(i);
   ++left_count_;
   if (!events_.empty() && events_.back().ongoing() && particles_.last_event[i] == events_.back().id)
     ++events_.back().left;
@@ -453,8 +486,8 @@ void Simulation::apply_boundaries(int i) {
       if (y >= width) y -= width;
       break;
   }
-  grid_.move(i, x, y);
-  refresh_local(i);
+  if (!grid_stale_) grid_.move(i, x, y);
+  refresh_local_if_moved(i);
 }
 
 // After the forces at the new positions: moving particles slower than the threshold stop where
@@ -492,6 +525,7 @@ void Simulation::update_status(bool all_resting) {
     if (particles_.status[i] == ParticleStatus::kMoving) movers_.push_back(i);
   std::sort(movers_.begin(), movers_.end());
   // Rest forces: a particle that changed status adds to or leaves its resting neighbours'.
+  ensure_grid();
   std::vector<int> dirty;
   for (int p : changed_) {
     if (particles_.status[p] == ParticleStatus::kResting) dirty.push_back(p);

@@ -82,7 +82,10 @@ class Simulation {
   void initialise();
   void derive();
   void refresh_local(int i);
+  void refresh_local_if_moved(int i);
   void rebuild_forces();
+  void ensure_grid();
+  [[nodiscard]] bool bulk_motion() const;
   void rain_and_check(bool rain, bool check);
   void integrate(Real duration);
   [[nodiscard]] Real substep_limit() const;
@@ -121,6 +124,7 @@ class Simulation {
   PairPotential potential_;
   // Per particle, what the surface and the slope give where it stands.
   RealArray factor_, cohesion_, g_sin_, g_cos_;
+  RealArray local_x_, local_y_;  // where those were last looked up
   // Interaction force from resting neighbours only: constant while they rest, so a step where
   // few particles move recomputes only the pairs that involve a moving one.
   RealArray rest_fx_, rest_fy_;
@@ -128,6 +132,7 @@ class Simulation {
   std::vector<int> perturbed_;        // resting particles whose force differs from rest force
   std::vector<char> perturbed_flag_;
   bool all_perturbed_ = false;
+  bool grid_stale_ = true;            // grid_ needs a rebuild before its next use
   std::vector<int> changed_;          // status changes in the current sub-step
   Real elapsed_in_step_ = 0;          // [time] sub-step time already integrated in this step
   Real mean_friction_factor_ = -1;    // over particles on the slope; < 0: to refresh

@@ -1,0 +1,123 @@
+// Engine benchmark: particle-steps per second and bytes per particle, single thread.
+//   bench CASE N STEPS     CASE: sliding (everything slides), sim1 (Table 1 as it runs),
+//                          gas (2D WCA Lennard-Jones gas, for comparison with MD codes)
+// Prints one line per run: case N steps seconds particle_steps_per_s substeps bytes_per_particle
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "engine/rng.hpp"
+#include "engine/simulation.hpp"
+
+namespace engine = rainslide::engine;
+
+namespace {
+
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      long kib = 0;
+      status >> kib;
+      return kib;
+    }
+    status.ignore(1 << 12, '\n');
+  }
+  return 0;
+}
+
+engine::Params square_grid(int n, double box_factor) {
+  engine::Params p;
+  p.grid_nx = p.grid_ny = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+  p.slope_length = box_factor * p.grid_nx;
+  p.slope_width = p.grid_ny;
+  return p;
+}
+
+// Everything triggers at the first step and keeps sliding in a periodic box (nothing leaves).
+engine::Simulation make_sliding(int n) {
+  engine::Params p = square_grid(n, 1);
+  p.downslope = engine::DownslopeBoundary::kPeriodic;
+  p.lateral = engine::LateralBoundary::kPeriodic;
+  p.slope_angle = 30;  // tan 30 = 0.577 > mu_s: every particle goes
+  p.static_friction_dry = p.static_friction_wet = 0.5;
+  p.dynamic_friction_dry = p.dynamic_friction_wet = 0.5;
+  p.cohesion = p.cohesion_noise = 0;
+  p.friction_spread = 0;
+  p.velocity_threshold = 0;
+  return engine::Simulation(p);
+}
+
+engine::Simulation make_sim1(int n) { return engine::Simulation(square_grid(n, 2)); }
+
+// WCA gas: sigma 2^(-1/6), cutoff 1, mass 1, eps 1, lattice spacing 1, periodic, T = 1, dt 0.01.
+engine::Simulation make_gas(int n) {
+  engine::Params p = square_grid(n, 1);
+  p.downslope = engine::DownslopeBoundary::kPeriodic;
+  p.lateral = engine::LateralBoundary::kPeriodic;
+  p.gravity = 0;
+  p.static_friction_dry = p.static_friction_wet = 0;
+  p.dynamic_friction_dry = p.dynamic_friction_wet = 0;
+  p.cohesion = p.cohesion_noise = 0;
+  p.friction_spread = 0;
+  p.rain_intensity = 0;
+  p.velocity_threshold = 0;
+  p.mass = 1;
+  p.epsilon = 1;
+  p.sigma = std::pow(2.0, -1.0 / 6);
+  p.cutoff = 1;
+  p.dt = 0.01;
+  p.max_displacement = 1e9;  // fixed dt, as MD codes run it
+  const int count = p.grid_nx * p.grid_ny;
+  engine::Particles particles;
+  particles.resize(count);
+  engine::Rng rng(p.seed, engine::kInitialStream);
+  for (int i = 0; i < count; ++i) {
+    particles.x[i] = i / p.grid_ny + 0.5;
+    particles.y[i] = i % p.grid_ny + 0.5;
+    // Box-Muller: unit-variance Gaussian components, kT = 1 with m = 1.
+    const double r = std::sqrt(-2 * std::log(1 - rng.uniform()));
+    const double phi = 2 * std::acos(-1.0) * rng.uniform();
+    particles.vx[i] = r * std::cos(phi);
+    particles.vy[i] = r * std::sin(phi);
+    particles.dry_mass[i] = 1;
+    particles.status[i] = engine::ParticleStatus::kMoving;
+  }
+  return engine::Simulation(p, particles);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s sliding|sim1|gas N STEPS\n", argv[0]);
+    return 2;
+  }
+  const std::string which = argv[1];
+  const int n = std::atoi(argv[2]);
+  const long steps = std::atol(argv[3]);
+  if (n < 1 || steps < 1 || (which != "sliding" && which != "sim1" && which != "gas")) {
+    std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|gas, N >= 1, STEPS >= 1)\n");
+    return 2;
+  }
+  const long before = resident_kib();
+  engine::Simulation sim = which == "sliding" ? make_sliding(n) : which == "sim1" ? make_sim1(n) : make_gas(n);
+  sim.step();  // first step allocates the scratch buffers
+  const long after = resident_kib();
+  long substeps = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (long s = 0; s < steps; ++s) {
+    sim.step();
+    substeps += sim.observables().substeps;
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double particles = sim.particles().size();
+  std::printf("%s %d %ld %.4f %.4g %ld %.0f\n", which.c_str(), sim.particles().size(), steps, seconds,
+              particles * static_cast<double>(steps) / seconds, substeps,
+              static_cast<double>(after - before) * 1024 / particles);
+  return 0;
+}

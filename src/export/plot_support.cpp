@@ -1,0 +1,221 @@
+// The plot sink (write, render, report) and the header/title/format helpers shared by the plots.
+#include "export/plot_support.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "export/gnuplot_process.hpp"
+
+namespace rainslide::exporter::detail {
+
+namespace fs = std::filesystem;
+
+PlotSink::PlotSink(const PlotOptions& options) : options_(options) {
+  if (options_.out_dir.empty()) throw std::runtime_error("plots: no output folder given");
+  std::error_code ec;
+  fs::create_directories(options_.out_dir, ec);
+  if (ec || !fs::is_directory(options_.out_dir))
+    throw std::runtime_error("plots: cannot create output folder " + options_.out_dir.string() +
+                             (ec ? ": " + ec.message() : std::string()));
+  // access(W_OK) says yes to root even on a read-only mount: try a real file instead.
+  const fs::path probe = options_.out_dir / ".rainslide-write-probe";
+  {
+    std::ofstream out(probe);
+    if (!out || !(out << "x") || !(out.flush()))
+      throw std::runtime_error("plots: output folder " + options_.out_dir.string() +
+                               " is not writable");
+  }
+  fs::remove(probe, ec);
+
+  if (!options_.render) return;
+  if (options_.gnuplot) {
+    if (auto p = find_program(options_.gnuplot->string(), "")) {
+      gnuplot_ = *p;
+    } else {
+      gnuplot_problem_ = "gnuplot '" + options_.gnuplot->string() +
+                         "' not found or not executable";
+    }
+  } else {
+    gnuplot_ = find_gnuplot();
+    if (!gnuplot_) gnuplot_problem_ = "gnuplot not found on PATH";
+  }
+}
+
+void PlotSink::emit(Plot plot) {
+  for (const auto& n : plot.notes) plot.dat.header("note: " + n);
+  add_note_labels(plot);
+  fit_key_width(plot);
+  const fs::path dat = options_.out_dir / (plot.name + ".dat");
+  const fs::path gp = options_.out_dir / (plot.name + ".gp");
+  plot.dat.write(dat);
+  report_.written.push_back(dat);
+  GnuplotScript script(plot.name, plot.description, options_.style);
+  for (const auto& line : plot.setup) script.line(line);
+  script.line(plot.plot_command);
+  script.write(gp);
+  report_.written.push_back(gp);
+  for (const auto& n : plot.notes) report_.notes.push_back(plot.name + ": " + n);
+
+  if (!gnuplot_) return;
+  report_.rendered = true;
+  const fs::path png = options_.out_dir / (plot.name + ".png");
+  std::error_code ec;
+  fs::remove(png, ec);  // so a stale picture is never mistaken for a fresh one
+  const GnuplotRun run = run_gnuplot(*gnuplot_, options_.out_dir, plot.name + ".gp",
+                                     options_.gnuplot_timeout);
+  std::string said = run.output;
+  if (said.size() > 600) said = said.substr(0, 600) + " ...";
+  while (!said.empty() && (said.back() == '\n' || said.back() == '\r')) said.pop_back();
+  if (!run.ok) {
+    report_.notes.push_back(plot.name + ": not rendered: " + run.error +
+                            (said.empty() ? std::string() : "; gnuplot said: " + said));
+    return;
+  }
+  if (!said.empty()) report_.notes.push_back(plot.name + ": gnuplot said: " + said);
+  if (fs::exists(png, ec) && fs::file_size(png, ec) > 0) {
+    report_.written.push_back(png);
+  } else {
+    report_.notes.push_back(plot.name + ": gnuplot exited normally but wrote no " +
+                            png.filename().string());
+  }
+}
+
+PlotReport PlotSink::finish() {
+  if (!options_.render) {
+    report_.notes.push_back("rendering switched off; " + render_instructions(options_.out_dir));
+  } else if (!gnuplot_) {
+    report_.notes.push_back(gnuplot_problem_ + ": data and scripts written, no PNG; " +
+                            render_instructions(options_.out_dir));
+  }
+  return report_;
+}
+
+std::vector<std::string> run_header(const RunData& run) {
+  std::vector<std::string> lines;
+  lines.push_back("scenario: " + run.scenario());
+  lines.push_back("seed: " + std::to_string(run.seed()));
+  lines.push_back("version: " + run.version());
+  lines.push_back("run folder: " + run.folder.string());
+  if (run.info) {
+    lines.push_back("until: " + format_number(run.info->until) + "  status: " + run.info->status +
+                    "  steps: " + std::to_string(run.info->steps));
+    std::string params = "params:";
+    for (const auto& [name, value] : run.info->params) {
+      std::string item = " " + name + "=";
+      if (const auto* r = std::get_if<double>(&value)) item += format_number(*r);
+      else if (const auto* b = std::get_if<bool>(&value)) item += *b ? "true" : "false";
+      else item += std::get<std::string>(value);
+      if (params.size() + item.size() > 110) {
+        lines.push_back(params);
+        params = "params:";
+      }
+      params += item;
+    }
+    if (params != "params:") lines.push_back(params);
+  } else {
+    lines.push_back("run.json missing: parameters unknown");
+  }
+  return lines;
+}
+
+void add_run_header(Plot& plot, const std::vector<Series>& series) {
+  plot.dat.header("rainslide plot '" + plot.name + "': " + plot.description);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string prefix =
+        series.size() > 1 ? "run " + std::to_string(i + 1) + " (" + series_label(series[i]) + ") "
+                          : std::string();
+    for (const auto& line : run_header(*series[i].run)) plot.dat.header(prefix + line);
+  }
+}
+
+std::string run_name(const RunData& run) {
+  return run.scenario() + " (seed " + std::to_string(run.seed()) + ")";
+}
+
+std::string series_label(const Series& series) {
+  return series.label.empty() ? run_name(*series.run) : series.label;
+}
+
+std::string plot_title(const std::vector<Series>& series, std::string_view what) {
+  std::string t;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (i > 0) t += " vs ";
+    if (!series[i].label.empty() && series.size() > 1) t += series[i].label + ": ";
+    t += run_name(*series[i].run);
+  }
+  return t + ": " + std::string(what);
+}
+
+std::string fmt(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+  return buffer;
+}
+
+std::string pm(double value, double error, int digits) {
+  return fmt(value, digits) + " ± " + fmt(error, 2);
+}
+
+std::vector<std::string> clock_setup(Clock default_clock) {
+  return {
+      std::string("if (!exists(\"clock\")) clock = \"") + clock_name(default_clock) + "\"",
+      "xcol = (clock eq \"dynamics\") ? 2 : 1",
+      "set xlabel ((clock eq \"dynamics\") ? 'dynamics time [model units]' : "
+      "'rain time [model units]')",
+  };
+}
+
+double time_of(const engine::Observables& o, Clock clock) {
+  return clock == Clock::kRain ? o.rain_time : o.dynamics_time;
+}
+double time_of(const engine::TriggerRecord& t, Clock clock) {
+  return clock == Clock::kRain ? t.rain_time : t.dynamics_time;
+}
+const char* clock_name(Clock clock) { return clock == Clock::kRain ? "rain" : "dynamics"; }
+
+void fit_key_width(Plot& plot) {
+  // gnuplot sizes the key box from an average glyph width that overestimates proportional fonts
+  // by up to ~7 glyphs: long legends (the fit results) would overflow the graph.
+  std::size_t longest = 0;
+  const std::string& cmd = plot.plot_command;
+  for (std::size_t at = cmd.find("title '"); at != std::string::npos;
+       at = cmd.find("title '", at + 1)) {
+    std::size_t chars = 0;
+    for (std::size_t k = at + 7; k < cmd.size() && cmd[k] != '\''; ++k)
+      chars += (static_cast<unsigned char>(cmd[k]) & 0xC0) != 0x80 ? 1 : 0;  // UTF-8 code points
+    longest = std::max(longest, chars);
+  }
+  // Measured on pngcairo at 14-16 pt. A key outside the graph has the room: leave it as it is.
+  for (const auto& line : plot.setup)
+    if (line.rfind("set key outside", 0) == 0) return;
+  const auto shrink = std::min<std::size_t>(7, longest / 5);
+  plot.setup.push_back("set key width " + std::to_string(-static_cast<int>(shrink)));
+}
+
+void add_note_labels(Plot& plot) {
+  if (plot.notes.empty()) return;
+  // Below the x label, in a bottom margin grown to fit, so a note never hides data.
+  const std::size_t n = plot.notes.size();
+  plot.setup.push_back("set bmargin " + gp_number(4.0 + 1.2 * static_cast<double>(n)));
+  for (std::size_t i = 0; i < n; ++i) {
+    std::string text = "note: " + plot.notes[i];
+    if (text.size() > 150) text = text.substr(0, 147) + "...";
+    plot.setup.push_back("set label " + std::to_string(900 + i) + " " + gp_quote(text) +
+                         " at screen 0.01, character " + gp_number(0.8 + 1.2 * static_cast<double>(n - 1 - i)) +
+                         " left front font \",12\" tc rgb \"#A00000\"");
+  }
+}
+
+}  // namespace rainslide::exporter::detail
+
+namespace rainslide::exporter {
+
+std::string render_instructions(const std::filesystem::path& dir) {
+  return "to render them later: cd '" + dir.string() +
+         "' && for f in *.gp; do gnuplot \"$f\"; done   (needs gnuplot, e.g. apt-get install "
+         "gnuplot-nox)";
+}
+
+}  // namespace rainslide::exporter

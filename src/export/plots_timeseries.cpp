@@ -1,0 +1,262 @@
+// Time-series figures: kinetic energy (Figs. 5, 9, 11, 14), particles in motion (Fig. 13), mean
+// speed of moving particles (Fig. 15), static and dynamic friction (Fig. 3a).
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "export/plot_builders.hpp"
+
+namespace rainslide::exporter::detail {
+
+namespace {
+
+using Getter = std::function<double(const engine::Observables&)>;
+
+struct Column {
+  std::string name;
+  Getter get;
+};
+
+// Blocks with the two clocks first (xcol 1 or 2), then `extra` columns: one block per series that
+// has rows. Returns, for each series, its block index or -1 (and notes the skipped ones).
+std::vector<int> add_timeseries_blocks(Plot& plot, const std::vector<Series>& series,
+                                       const std::vector<Column>& extra) {
+  std::vector<int> index;
+  for (const auto& s : series) {
+    const auto& rows = s.run->timeseries;
+    if (rows.empty()) {
+      plot.notes.push_back(series_label(s) + ": " +
+                           (s.run->has_timeseries ? "timeseries.csv has no rows"
+                                                  : "no timeseries.csv"));
+      index.push_back(-1);
+      continue;
+    }
+    DatBlock block;
+    block.title = series_label(s) + ", one row per timeseries.csv row";
+    block.columns.push_back({"rain_time[model_units]", {}});
+    block.columns.push_back({"dynamics_time[model_units]", {}});
+    for (const auto& c : extra) block.columns.push_back({c.name, {}});
+    for (auto& c : block.columns) c.values.reserve(rows.size());
+    for (const auto& o : rows) {
+      block.columns[0].values.push_back(o.rain_time);
+      block.columns[1].values.push_back(o.dynamics_time);
+      for (std::size_t k = 0; k < extra.size(); ++k)
+        block.columns[2 + k].values.push_back(extra[k].get(o));
+    }
+    index.push_back(plot.dat.add_block(std::move(block)));
+  }
+  return index;
+}
+
+bool any_block(const std::vector<int>& index) {
+  return std::any_of(index.begin(), index.end(), [](int i) { return i >= 0; });
+}
+
+std::string dat_ref(const Plot& plot, int index) {
+  return gp_quote(plot.name + ".dat") + " index " + std::to_string(index);
+}
+
+void begin(Plot& plot, PlotSink& sink, const std::vector<Series>& series, const std::string& what) {
+  add_run_header(plot, series);
+  const auto clock = clock_setup(sink.options().clock);
+  plot.setup.insert(plot.setup.end(), clock.begin(), clock.end());
+  plot.setup.push_back("set title " + gp_quote(plot_title(series, what)));
+}
+
+void skip(PlotSink& sink, const Plot& plot) {
+  std::string why = plot.name + ": skipped, no time series to plot";
+  for (const auto& n : plot.notes) why += "; " + n;
+  sink.note(why);
+}
+
+}  // namespace
+
+void energy_plot(PlotSink& sink, const std::vector<Series>& series, const std::string& name) {
+  Plot plot;
+  plot.name = name;
+  plot.description = "kinetic energy vs time (paper Figs. 5, 9, 11, 14)";
+  begin(plot, sink, series, "kinetic energy vs time");
+  const auto index = add_timeseries_blocks(
+      plot, series,
+      {{"kinetic_energy[model_units]", [](const engine::Observables& o) { return o.kinetic_energy; }}});
+  if (!any_block(index)) return skip(sink, plot);
+
+  bool has_positive = false;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (index[i] < 0) continue;
+    const auto& rows = series[i].run->timeseries;
+    const auto peak = std::max_element(rows.begin(), rows.end(), [](const auto& a, const auto& b) {
+      return a.kinetic_energy < b.kinetic_energy;
+    });
+    has_positive = has_positive || peak->kinetic_energy > 0;
+    plot.dat.header(series_label(series[i]) + ": max kinetic_energy = " +
+                    format_number(peak->kinetic_energy) + " at rain_time " +
+                    format_number(peak->rain_time) + ", dynamics_time " +
+                    format_number(peak->dynamics_time));
+  }
+  if (!has_positive) {
+    plot.notes.push_back("kinetic energy is 0 throughout: nothing moved");
+    plot.setup.push_back("set yrange [0:1]");
+  }
+  plot.setup.push_back(std::string("if (!exists(\"logy\")) logy = ") +
+                       (sink.options().energy_log_y ? "1" : "0"));
+  plot.setup.push_back(std::string("has_positive = ") + (has_positive ? "1" : "0"));
+  plot.setup.push_back(
+      "if (logy && !has_positive) { print 'logy: no positive kinetic energy, linear axis'; logy = 0 }");
+  plot.setup.push_back("if (logy) { set logscale y; set format y '%g' } else { set format y '%g' }");
+  plot.setup.push_back("set ylabel 'kinetic energy [model units]'");
+  plot.setup.push_back("set key top right");
+  std::string cmd = "plot";
+  bool first = true;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (index[i] < 0) continue;
+    cmd += std::string(first ? " " : ", \\\n     ") + dat_ref(plot, index[i]) +
+           " using (column(xcol)):3 with lines lt " + std::to_string(i + 1) + " lw 1.5 title " +
+           gp_quote(series.size() > 1 ? series_label(series[i]) : std::string("kinetic energy"));
+    first = false;
+  }
+  plot.plot_command = cmd;
+  sink.emit(std::move(plot));
+}
+
+void moving_plot(PlotSink& sink, const std::vector<Series>& series, const std::string& name) {
+  Plot plot;
+  plot.name = name;
+  plot.description = "particles in motion vs time (paper Fig. 13)";
+  begin(plot, sink, series, "particles in motion vs time");
+  const auto index = add_timeseries_blocks(
+      plot, series,
+      {{"moving[particles]", [](const engine::Observables& o) { return double(o.moving); }},
+       {"left[particles]", [](const engine::Observables& o) { return double(o.left); }}});
+  if (!any_block(index)) return skip(sink, plot);
+  plot.setup.push_back("set ylabel 'particles'");
+  bool any_count = false;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (index[i] >= 0)
+      for (const auto& o : series[i].run->timeseries) any_count = any_count || o.moving > 0 || o.left > 0;
+  plot.setup.push_back(any_count ? "set yrange [0:*]" : "set yrange [0:1]");
+  if (series.size() == 1) {
+    plot.setup.push_back("set ytics nomirror");
+    plot.setup.push_back("set y2tics");
+    plot.setup.push_back("set y2label 'particles that left the slope'");
+    bool any_left = false;
+    for (const auto& o : series.front().run->timeseries) any_left = any_left || o.left > 0;
+    plot.setup.push_back(any_left ? "set y2range [0:*]" : "set y2range [0:1]");
+  }
+  plot.setup.push_back("set offsets 0, 0, graph 0.05, 0");
+  plot.setup.push_back("set key top left");
+  std::string cmd = "plot";
+  bool first = true;
+  const bool single = series.size() == 1;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (index[i] < 0) continue;
+    const std::string who = single ? std::string() : series_label(series[i]) + ": ";
+    cmd += std::string(first ? " " : ", \\\n     ") + dat_ref(plot, index[i]) +
+           " using (column(xcol)):3 with lines lt " + std::to_string(i + 1) + " lw 1.5 title " +
+           gp_quote(who + "in motion");
+    if (single)  // on its own axis: thousands that left would flatten tens in motion
+      cmd += ", \\\n     " + dat_ref(plot, index[i]) +
+             " using (column(xcol)):4 axes x1y2 with lines lt 7 dt 2 lw 1.5 title " +
+             gp_quote("left the slope, cumulative (right axis)");
+    first = false;
+  }
+  plot.plot_command = cmd;
+  sink.emit(std::move(plot));
+}
+
+void mean_velocity_plot(PlotSink& sink, const std::vector<Series>& series, const std::string& name) {
+  Plot plot;
+  plot.name = name;
+  plot.description = "mean speed of the moving particles vs time (paper Fig. 15)";
+  begin(plot, sink, series, "mean speed of moving particles");
+  const auto index = add_timeseries_blocks(
+      plot, series,
+      {{"mean_speed_moving[model_units]",
+        [](const engine::Observables& o) { return o.mean_speed_moving; }},
+       {"moving[particles]", [](const engine::Observables& o) { return double(o.moving); }}});
+  if (!any_block(index)) return skip(sink, plot);
+  bool any_motion = false;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    if (index[i] >= 0)
+      for (const auto& o : series[i].run->timeseries) any_motion = any_motion || o.moving > 0;
+  if (!any_motion) plot.notes.push_back("no particle moved: nothing to average");
+  plot.setup.push_back("set ylabel 'mean speed of moving particles [model units]'");
+  plot.setup.push_back("set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05");
+  plot.setup.push_back("set key top right");
+  if (!any_motion) {
+    // Nothing to draw: fix both ranges so gnuplot has no empty data set to warn about.
+    double r0 = INFINITY, r1 = -INFINITY, d0 = INFINITY, d1 = -INFINITY;
+    for (std::size_t i = 0; i < series.size(); ++i)
+      if (index[i] >= 0)
+        for (const auto& o : series[i].run->timeseries) {
+          r0 = std::min(r0, o.rain_time);
+          r1 = std::max(r1, o.rain_time);
+          d0 = std::min(d0, o.dynamics_time);
+          d1 = std::max(d1, o.dynamics_time);
+        }
+    if (r1 <= r0) r1 = r0 + 1;
+    if (d1 <= d0) d1 = d0 + 1;
+    plot.setup.push_back("set yrange [0:1]");
+    plot.setup.push_back("set xrange [((clock eq \"dynamics\") ? " + gp_number(d0) + " : " +
+                         gp_number(r0) + "):((clock eq \"dynamics\") ? " + gp_number(d1) +
+                         " : " + gp_number(r1) + ")]");
+  }
+  plot.dat.header("rows with moving = 0 carry mean_speed_moving = 0 and are not drawn");
+  std::string cmd = "plot";
+  bool first = true;
+  for (std::size_t i = 0; i < series.size() && any_motion; ++i) {
+    if (index[i] < 0) continue;
+    cmd += std::string(first ? " " : ", \\\n     ") + dat_ref(plot, index[i]) +
+           " using (column(xcol)):($4 > 0 ? $3 : NaN) with points lt " + std::to_string(i + 1) +
+           " ps 0.4 title " +
+           gp_quote(series.size() > 1 ? series_label(series[i]) : std::string("mean |v| of moving particles"));
+    first = false;
+  }
+  if (!any_motion) cmd += " -1 notitle";
+  plot.plot_command = cmd;
+  sink.emit(std::move(plot));
+}
+
+void friction_plot(PlotSink& sink, const Series& s) {
+  const std::vector<Series> series{s};
+  Plot plot;
+  plot.name = "friction";
+  plot.description = "mean static and dynamic friction coefficients vs time (paper Fig. 3a)";
+  begin(plot, sink, series, "friction coefficients vs time");
+  const auto index = add_timeseries_blocks(
+      plot, series,
+      {{"mean_static_friction", [](const engine::Observables& o) { return o.mean_static_friction; }},
+       {"mean_dynamic_friction",
+        [](const engine::Observables& o) { return o.mean_dynamic_friction; }}});
+  if (!any_block(index)) return skip(sink, plot);
+  plot.setup.push_back("set ylabel 'friction coefficient (dimensionless)'");
+  plot.setup.push_back("set key outside right top vertical");
+  plot.setup.push_back("set offsets 0, 0, 0.05, 0.05");
+  std::string cmd = "plot " + dat_ref(plot, index[0]) +
+                    " using (column(xcol)):3 with lines lt 1 lw 2 title 'mean static μs', \\\n     " +
+                    dat_ref(plot, index[0]) +
+                    " using (column(xcol)):4 with lines lt 2 lw 2 title 'mean dynamic μd'";
+  // The dry and wet limits of Eq. 9, when the run recorded its parameters.
+  if (s.run->info) {
+    const auto& params = s.run->info->params;
+    const auto value = [&](const char* key) -> std::optional<double> {
+      const auto it = params.find(key);
+      if (it == params.end()) return std::nullopt;
+      if (const auto* r = std::get_if<double>(&it->second)) return *r;
+      return std::nullopt;
+    };
+    const auto add = [&](const char* key, const char* title, int lt) {
+      if (const auto v = value(key))
+        cmd += ", \\\n     " + gp_number(*v) + " with lines lt " + std::to_string(lt) +
+               " dt 2 lw 1.2 title " + gp_quote(std::string(title) + " = " + fmt(*v));
+    };
+    add("static_friction_dry", "μs dry (0)", 1);
+    add("static_friction_wet", "μs wet (∞)", 1);
+    add("dynamic_friction_dry", "μd dry (0)", 2);
+    add("dynamic_friction_wet", "μd wet (∞)", 2);
+  }
+  plot.plot_command = cmd;
+  sink.emit(std::move(plot));
+}
+
+}  // namespace rainslide::exporter::detail

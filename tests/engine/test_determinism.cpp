@@ -1,0 +1,54 @@
+// Same parameters and seed: bit-identical events and final state; another seed: different.
+#include <catch2/catch.hpp>
+#include <cstring>
+
+#include "engine/simulation.hpp"
+
+using namespace rainslide;
+
+namespace {
+
+engine::Simulation run(std::uint64_t seed) {
+  engine::Params p;
+  p.grid_nx = p.grid_ny = 16;
+  p.slope_length = 40;
+  p.slope_width = 16;
+  p.rain_rate = 0.2;
+  p.cohesion = 0.001;
+  p.friction_spread = 0.3;
+  p.seed = seed;
+  engine::Simulation sim(p);
+  for (int s = 0; s < 3000; ++s) sim.step();
+  return sim;
+}
+
+bool same_bits(const engine::RealArray& a, const engine::RealArray& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+
+}  // namespace
+
+TEST_CASE("the same seed gives bit-identical catalogs and final states") {
+  const engine::Simulation a = run(11), b = run(11);
+  REQUIRE(a.events().size() > 0);
+  REQUIRE(a.events().size() == b.events().size());
+  for (std::size_t k = 0; k < a.events().size(); ++k) {
+    const auto& e = a.events()[k];
+    const auto& f = b.events()[k];
+    CHECK(std::memcmp(&e.trigger_time, &f.trigger_time, sizeof(double)) == 0);
+    CHECK(std::memcmp(&e.peak_kinetic_energy, &f.peak_kinetic_energy, sizeof(double)) == 0);
+    CHECK(e.particles == f.particles);
+    CHECK(e.first_particle == f.first_particle);
+  }
+  CHECK(a.triggers().size() == b.triggers().size());
+  for (auto member : {&engine::Particles::x, &engine::Particles::y, &engine::Particles::vx,
+                      &engine::Particles::vy, &engine::Particles::water})
+    CHECK(same_bits(a.particles().*member, b.particles().*member));
+}
+
+TEST_CASE("another seed gives another run") {
+  const engine::Simulation a = run(11), b = run(12);
+  CHECK_FALSE(same_bits(a.particles().water, b.particles().water));
+  CHECK_FALSE(same_bits(a.particles().x, b.particles().x));
+}

@@ -1,0 +1,97 @@
+// Cell-list forces against an O(N^2) brute force; Newton's third law.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/cell_list.hpp"
+#include "engine/rng.hpp"
+#include "engine/simulation.hpp"
+
+using namespace rainslide;
+using engine::Real;
+
+namespace {
+
+engine::Particles random_particles(int n, const engine::Domain& d, std::uint64_t seed) {
+  engine::Particles p;
+  p.resize(n);
+  engine::Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    p.x[i] = d.length * rng.uniform();
+    p.y[i] = d.width * rng.uniform();
+    if (rng.uniform() < 0.05) p.status[i] = engine::ParticleStatus::kLeft;
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("cell list forces equal the brute force on random configurations") {
+  for (auto kind : {engine::Potential::kLennardJones12_6, engine::Potential::kLennardJones2_1}) {
+    for (bool periodic : {false, true}) {
+      for (double cutoff : {1.0, 1.7}) {
+        const engine::Domain domain{12.3, 7.9, periodic, periodic};
+        const engine::PairPotential potential{kind, 0.7, 0.8, cutoff, false};
+        engine::Particles a = random_particles(300, domain, 42);
+        engine::Particles b = a;
+        engine::CellList cells;
+        const Real e_cells = cells.compute_forces(a, potential, domain, true);
+        const Real e_brute = engine::brute_force_forces(b, potential, domain, true);
+        CAPTURE(static_cast<int>(kind), periodic, cutoff);
+        CHECK(e_cells == Approx(e_brute).epsilon(1e-10));
+        const Real scale = b.fx.abs().maxCoeff() + b.fy.abs().maxCoeff();
+        REQUIRE(scale > 0);
+        CHECK((a.fx - b.fx).abs().maxCoeff() <= 1e-10 * scale);
+        CHECK((a.fy - b.fy).abs().maxCoeff() <= 1e-10 * scale);
+        // Newton's third law: the interaction forces sum to zero.
+        CHECK(std::abs(a.fx.sum()) <= 1e-9 * scale);
+        CHECK(std::abs(a.fy.sum()) <= 1e-9 * scale);
+      }
+    }
+  }
+}
+
+TEST_CASE("the pair potential has its minimum at contact 2r by default") {
+  for (auto kind : {engine::Potential::kLennardJones12_6, engine::Potential::kLennardJones2_1}) {
+    engine::Params p;
+    p.potential = kind;
+    p.cutoff = 2.0;
+    const engine::PairPotential v{kind, 1.0, engine::effective_sigma(p), 2.0, false};
+    const Real contact = 2 * p.radius;
+    CHECK(std::abs(v.force_over_r(contact * contact)) < 1e-12);  // f = -V'(2r) = 0
+    CHECK(v.energy(contact * contact) == Approx(-1.0));          // V_min = -eps
+    CHECK(v.force_over_r(0.9 * 0.9 * contact * contact) > 0);    // repulsive inside
+    CHECK(v.force_over_r(1.1 * 1.1 * contact * contact) < 0);    // attractive outside
+  }
+}
+
+TEST_CASE("the simulation's incremental forces equal the brute force during avalanches") {
+  engine::Params p;
+  p.grid_nx = p.grid_ny = 20;
+  p.slope_length = 60;
+  p.slope_width = 20;
+  p.cohesion = 0.0005;
+  p.cohesion_noise = 0.0005;
+  p.friction_spread = 0.4;
+  p.rain_rate = 0.2;  // fast rain: events within a few hundred steps
+  p.epsilon = 1e-3;
+  engine::Simulation sim(p);
+  int checked = 0, checked_full = 0;
+  for (int step = 0; step < 3000 && checked < 40; ++step) {
+    sim.step();
+    const int moving = sim.observables().moving;
+    if (moving == 0 || step % 7 != 0) continue;
+    engine::Particles reference = sim.particles();
+    engine::brute_force_forces(reference, sim.pair_potential(), sim.domain(), false);
+    const auto& actual = sim.particles();
+    for (int i = 0; i < actual.size(); ++i) {
+      if (actual.status[i] == engine::ParticleStatus::kLeft) continue;
+      const Real tolerance = 1e-9 * (1 + std::abs(reference.fx[i]) + std::abs(reference.fy[i]));
+      REQUIRE(std::abs(actual.fx[i] - reference.fx[i]) <= tolerance);
+      REQUIRE(std::abs(actual.fy[i] - reference.fy[i]) <= tolerance);
+    }
+    ++checked;
+    checked_full += moving * 8 > sim.observables().on_slope;
+  }
+  CHECK(checked >= 10);  // the scene really had motion to check
+  INFO("of which with many movers (full pair loop): " << checked_full);
+}

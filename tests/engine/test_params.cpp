@@ -1,0 +1,95 @@
+// Invalid parameters are rejected up front with a message naming the parameter.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "engine/param_table.hpp"
+#include "engine/simulation.hpp"
+
+using namespace rainslide;
+using Catch::Matchers::Contains;
+
+namespace {
+
+template <class Change>
+void rejects(Change change, const std::string& name) {
+  engine::Params p;
+  change(p);
+  CHECK_THROWS_WITH(engine::validate(p), Contains(name));
+  CHECK_THROWS_AS(engine::Simulation(p), std::invalid_argument);
+}
+
+}  // namespace
+
+TEST_CASE("bad parameters are rejected and named") {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  rejects([](auto& p) { p.mass = -1e-4; }, "parameter mass");
+  rejects([](auto& p) { p.radius = 0; }, "parameter radius");
+  rejects([&](auto& p) { p.slope_angle = nan; }, "parameter slope_angle");
+  rejects([&](auto& p) { p.epsilon = nan; }, "parameter epsilon");
+  rejects([](auto& p) { p.dt = 0; }, "parameter dt");
+  rejects([](auto& p) { p.dt = -0.01; }, "parameter dt");
+  rejects([](auto& p) { p.static_friction_wet = 2; }, "parameter static_friction_wet");
+  rejects([](auto& p) { p.dynamic_friction_dry = 1.5; }, "parameter dynamic_friction_dry");
+  rejects([](auto& p) { p.grid_nx = 200; }, "parameter slope_length");
+  rejects([](auto& p) { p.friction_spread = 1; }, "parameter friction_spread");
+  rejects([](auto& p) { p.rain_intensity = -1; }, "parameter rain_intensity");
+  rejects([&](auto& p) { p.cohesion = std::numeric_limits<double>::infinity(); }, "parameter cohesion");
+}
+
+TEST_CASE("the defaults and every preset are valid; an unknown preset lists the known ones") {
+  for (const auto& name : engine::preset_names()) CHECK_NOTHROW(engine::validate(engine::preset(name)));
+  CHECK_THROWS_WITH(engine::preset("sim9"), Contains("unknown preset 'sim9'") && Contains("sim1b"));
+  CHECK(engine::preset("sim2").cohesion == 1.0);              // Table 1
+  CHECK(engine::preset("sim3").static_friction_dry == 0.85);  // Table 1
+  CHECK(engine::preset_rain_stop_time("sim1b") == 20);
+}
+
+TEST_CASE("parameters by name: types, choices, suggestions") {
+  engine::Params p;
+  engine::set_param(p, "slope_angle", 40.0);
+  CHECK(p.slope_angle == 40);
+  engine::set_param_from_string(p, "rain_mode", "additive");
+  CHECK(p.rain_mode == engine::RainMode::kAdditive);
+  engine::set_param_from_string(p, "time_scale_separation", "false");
+  CHECK_FALSE(p.time_scale_separation);
+  CHECK_THROWS_WITH(engine::set_param(p, "slope_angel", 3.0),
+                    Contains("unknown parameter 'slope_angel'") && Contains("slope_angle"));
+  CHECK_THROWS_WITH(engine::set_param(p, "grid_nx", 2.5), Contains("grid_nx") && Contains("whole"));
+  CHECK_THROWS_WITH(engine::set_param(p, "rain_mode", std::string("drizzle")),
+                    Contains("rain_mode") && Contains("multiplicative"));
+  CHECK_THROWS_WITH(engine::set_param_from_string(p, "mass", "heavy"), Contains("mass"));
+  CHECK(engine::nearest_param("cohesoin") == "cohesion");
+  for (const auto& info : engine::param_table())  // every entry round-trips through get/set
+    CHECK_NOTHROW(engine::set_param(p, info.name, engine::get_param(p, info.name)));
+}
+
+TEST_CASE("run-time changes are validated and limited to run-time parameters") {
+  engine::Params p;
+  p.grid_nx = p.grid_ny = 4;
+  engine::Simulation sim(p);
+  CHECK_THROWS_WITH(sim.apply(engine::SetParam{"mass", 1.0}), Contains("cannot change during a run"));
+  CHECK_THROWS_WITH(sim.apply(engine::SetParam{"slope_angle", 95.0}), Contains("slope_angle"));
+  CHECK(sim.params().slope_angle == p.slope_angle);  // unchanged after the rejection
+  sim.apply(engine::SetParam{"slope_angle", 30.0});
+  CHECK(sim.params().slope_angle == 30);
+  CHECK_THROWS_WITH(sim.apply(engine::SetRainIntensity{-2}), Contains("rain_intensity"));
+  Eigen::ArrayXXd wrong(2, 2);
+  wrong.setZero();
+  CHECK_THROWS_WITH(sim.apply(engine::PaintSurface{engine::SurfaceField::kCohesion, wrong}),
+                    Contains("expected"));
+}
+
+TEST_CASE("a painted field is what the particle standing on it feels") {
+  engine::Params p;
+  p.grid_nx = 10;
+  p.grid_ny = 5;
+  p.slope_length = 20;
+  p.slope_width = 5;
+  engine::Simulation sim(p);
+  Eigen::ArrayXXd cohesion = sim.surface().cohesion;
+  cohesion(7, 3) = 0.123;  // the cell under the particle at (7.5, 3.5): id 7 * 5 + 3
+  sim.apply(engine::PaintSurface{engine::SurfaceField::kCohesion, cohesion});
+  CHECK(sim.cohesion_at(7 * 5 + 3) == 0.123);
+  CHECK(sim.cohesion_at(3 * 5 + 7 % 5) != 0.123);
+}

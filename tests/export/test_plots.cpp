@@ -1,0 +1,327 @@
+// Plots from hand-made run folders: parseable .dat/.gp without gnuplot, notes for refused fits
+// and a missing gnuplot, PNGs of the right size with gnuplot.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+#include "export/gnuplot_process.hpp"
+#include "export/plots.hpp"
+#include "run_fixture.hpp"
+
+using namespace rainslide;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kSinglePlots = {
+    "energy", "energy_distribution", "trigger_intervals", "positions", "moving",
+    "friction", "mean_velocity", "event_sizes"};
+
+bool has_note(const exporter::PlotReport& r, const std::string& needle) {
+  return std::any_of(r.notes.begin(), r.notes.end(),
+                     [&](const std::string& n) { return n.find(needle) != std::string::npos; });
+}
+
+bool header_has(const test::ParsedDat& d, const std::string& needle) {
+  return std::any_of(d.header.begin(), d.header.end(),
+                     [&](const std::string& h) { return h.find(needle) != std::string::npos; });
+}
+
+// A number after "key=" in the header, or NaN.
+double header_value(const test::ParsedDat& d, const std::string& line_tag, const std::string& key) {
+  for (const auto& h : d.header) {
+    if (h.find(line_tag) == std::string::npos) continue;
+    const auto at = h.find(" " + key + "=");
+    if (at == std::string::npos) continue;
+    return std::strtod(h.c_str() + at + key.size() + 2, nullptr);
+  }
+  return NAN;
+}
+
+// Width and height from the IHDR chunk of a PNG (bytes 16..23, big endian).
+std::pair<std::uint32_t, std::uint32_t> png_size(const fs::path& file) {
+  const std::string b = test::read_all(file);
+  REQUIRE(b.size() > 24);
+  REQUIRE(b.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  REQUIRE(b.compare(12, 4, "IHDR") == 0);
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(b[at + k]);
+    return v;
+  };
+  return {be32(16), be32(20)};
+}
+
+exporter::PlotOptions no_render(const fs::path& out) {
+  exporter::PlotOptions o;
+  o.out_dir = out;
+  o.render = false;
+  o.power_law_bootstrap = 20;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("without gnuplot every plot writes a parseable .dat and a standalone .gp",
+          "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-norender");
+  const auto c = test::write_run_folder(dir / "run");
+  const auto run = exporter::read_run_folder(dir / "run");
+  auto options = no_render(dir / "plots");
+  options.gnuplot = dir / "no" / "such" / "gnuplot";
+  options.render = true;  // asked to render, but the executable is missing
+  const auto report = exporter::write_plots(run, options);
+
+  CHECK_FALSE(report.rendered);
+  CHECK(has_note(report, "not found"));
+  CHECK(has_note(report, "gnuplot \"$f\""));  // how to render later
+  for (const auto& name : kSinglePlots) {
+    INFO(name);
+    const fs::path dat = options.out_dir / (name + ".dat");
+    const fs::path gp = options.out_dir / (name + ".gp");
+    REQUIRE(fs::exists(dat));
+    REQUIRE(fs::exists(gp));
+    CHECK_FALSE(fs::exists(options.out_dir / (name + ".png")));
+    CHECK(std::count(report.written.begin(), report.written.end(), dat) == 1);
+    const auto d = test::parse_dat(dat);
+    CHECK(d.all_numeric);
+    INFO(d.first_bad);
+    CHECK(header_has(d, "scenario: fixture"));
+    CHECK(header_has(d, "seed: 7"));
+    CHECK(header_has(d, "version: 0.1.0-test"));
+    CHECK(header_has(d, "slope_angle=45"));
+    const std::string script = test::read_all(gp);
+    CHECK(script.find("\nif (!exists(\"term\")) term = \"pngcairo\"\n") != std::string::npos);
+    // Data files are named relative to the script's folder, so `cd DIR && gnuplot NAME.gp` works.
+    CHECK(script.find("'" + name + ".dat'") != std::string::npos);
+    CHECK(script.find(options.out_dir.string()) == std::string::npos);
+    CHECK(script.find("set title 'fixture (seed 7)") != std::string::npos);
+  }
+
+  // Row counts equal the input.
+  const auto energy = test::parse_dat(options.out_dir / "energy.dat");
+  REQUIRE(energy.blocks.size() == 1);
+  CHECK(energy.blocks[0].size() == static_cast<std::size_t>(c.timeseries_rows));
+  CHECK(energy.blocks[0][0].size() == 3);
+  // Full precision: the KE column equals the input values exactly.
+  CHECK(energy.blocks[0].back()[2] == run.timeseries.back().kinetic_energy);
+
+  const auto positions = test::parse_dat(options.out_dir / "positions.dat");
+  REQUIRE(positions.blocks.size() == 4);  // grid, resting, moving, left
+  CHECK(positions.blocks[0].size() == static_cast<std::size_t>(c.particles));
+  CHECK(positions.blocks[1].size() == static_cast<std::size_t>(c.resting));
+  CHECK(positions.blocks[2].size() == static_cast<std::size_t>(c.moving));
+  CHECK(positions.blocks[3].size() == static_cast<std::size_t>(c.left));
+
+  // KE histogram: counts add up to the positive-KE rows; MLE rate = 1 / mean (hand formula).
+  const auto ed = test::parse_dat(options.out_dir / "energy_distribution.dat");
+  REQUIRE(ed.blocks.size() == 1);
+  double total = 0;
+  for (const auto& row : ed.blocks[0]) total += row[3];
+  CHECK(total == c.positive_ke);
+  const double mean = std::accumulate(c.ke_samples.begin(), c.ke_samples.end(), 0.0) /
+                      static_cast<double>(c.ke_samples.size());
+  CHECK(header_value(ed, "fit exponential_mle", "lambda") == Approx(1.0 / mean).epsilon(1e-12));
+  CHECK(header_value(ed, "fit exponential_mle", "n") == c.positive_ke);
+  CHECK(header_has(ed, "fit exponential_ls"));
+  const std::string ed_gp = test::read_all(options.out_dir / "energy_distribution.gp");
+  CHECK(ed_gp.find("set logscale y") != std::string::npos);
+  CHECK(ed_gp.find("paper-style LS") != std::string::npos);
+  CHECK(ed_gp.find("MLE") != std::string::npos);
+
+  // Intervals: zeros counted apart, the histogram holds exactly the positive intervals, and the
+  // planted exponent (quantiles of a Pareto with alpha = 2.5) is recovered by the MLE.
+  const auto ti = test::parse_dat(options.out_dir / "trigger_intervals.dat");
+  REQUIRE(ti.blocks.size() == 1);
+  double ti_total = 0;
+  for (const auto& row : ti.blocks[0]) ti_total += row[3];
+  CHECK(ti_total == c.positive_intervals);
+  CHECK(header_value(ti, "triggers=", "zero_intervals") == c.zero_intervals);
+  const double alpha = header_value(ti, "fit power_law_mle", "alpha");
+  const double alpha_err = header_value(ti, "fit power_law_mle", "alpha_stderr");
+  CHECK(std::abs(alpha - 2.5) < 3 * alpha_err);
+  CHECK(header_has(ti, "goodness of fit"));
+  CHECK(header_has(ti, "likelihood ratio power law vs exponential"));
+  CHECK(test::read_all(options.out_dir / "trigger_intervals.gp").find("set logscale xy") !=
+        std::string::npos);
+
+  // Event sizes: N(>= 1) is every event.
+  const auto es = test::parse_dat(options.out_dir / "event_sizes.dat");
+  REQUIRE(es.blocks.size() == 2);
+  CHECK(es.blocks[0][0][0] == 1.0);
+  CHECK(es.blocks[0][0][2] == c.events);
+  CHECK(header_has(es, "fit b_value"));
+}
+
+TEST_CASE("fits the stats layer refuses become notes and draw no line", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-refused");
+  test::FixtureSpec spec;
+  spec.moving_rows = 4;  // too few samples for the exponential MLE (needs 10)
+  spec.triggers = 6;     // 5 intervals, 2 of them zero: too few for any power-law fit
+  spec.simultaneous = 2;
+  test::write_run_folder(dir / "run", spec);
+  const auto run = exporter::read_run_folder(dir / "run");
+  const auto options = no_render(dir / "plots");
+  const auto report = exporter::write_plots(run, options);
+
+  CHECK(has_note(report, "energy_distribution: exponential maximum-likelihood fit refused"));
+  CHECK(has_note(report, "trigger_intervals: power-law maximum-likelihood fit refused"));
+  const auto ed = test::parse_dat(options.out_dir / "energy_distribution.dat");
+  CHECK(header_has(ed, "note: exponential maximum-likelihood fit refused"));
+  CHECK_FALSE(header_has(ed, "fit exponential_mle"));
+  const std::string ed_gp = test::read_all(options.out_dir / "energy_distribution.gp");
+  CHECK(ed_gp.find("f_mle") == std::string::npos);
+  CHECK(ed_gp.find("set label 900 'note: exponential maximum-likelihood fit refused") !=
+        std::string::npos);
+  const std::string ti_gp = test::read_all(options.out_dir / "trigger_intervals.gp");
+  CHECK(ti_gp.find("f_ml1") == std::string::npos);
+  CHECK(ti_gp.find("refused") != std::string::npos);
+}
+
+TEST_CASE("an unwritable output folder is an exception naming it", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-unwritable");
+  test::write_run_folder(dir / "run");
+  const auto run = exporter::read_run_folder(dir / "run");
+  test::write_text(dir / "a-file", "x");
+  const auto options = no_render(dir / "a-file" / "plots");
+  CHECK_THROWS_WITH(exporter::write_plots(run, options),
+                    Catch::Contains((dir / "a-file" / "plots").string()));
+}
+
+TEST_CASE("inputs that are absent are skipped with a note", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-partial");
+  fs::create_directories(dir / "run");
+  test::write_text(dir / "run" / "particles.csv",
+                   "id,x0,y0,x,y,vx,vy,mass,water,status\n0,0.5,0.5,0.6,0.5,0,0,1e-4,0,resting\n");
+  const auto run = exporter::read_run_folder(dir / "run");
+  const auto options = no_render(dir / "plots");
+  const auto report = exporter::write_plots(run, options);
+  CHECK(fs::exists(options.out_dir / "positions.dat"));
+  CHECK_FALSE(fs::exists(options.out_dir / "energy.dat"));
+  CHECK(has_note(report, "energy: skipped"));
+  CHECK(has_note(report, "trigger_intervals: skipped"));
+  CHECK(has_note(report, "event_sizes: skipped"));
+  const auto pos = test::parse_dat(options.out_dir / "positions.dat");
+  CHECK(pos.blocks.size() == 2);  // grid and resting; no empty blocks
+  CHECK(header_has(pos, "run.json missing"));
+}
+
+TEST_CASE("comparison overlays have one block per run", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-compare");
+  const auto c1 = test::write_run_folder(dir / "a");
+  test::FixtureSpec spec;
+  spec.scenario = "other";
+  spec.moving_rows = 50;
+  const auto c2 = test::write_run_folder(dir / "b", spec);
+  const std::vector<exporter::RunData> runs = {exporter::read_run_folder(dir / "a"),
+                                               exporter::read_run_folder(dir / "b")};
+  const auto options = no_render(dir / "plots");
+  CHECK_THROWS_AS(exporter::write_comparison(runs, {"Sim 1"}, options), std::invalid_argument);
+  const auto report = exporter::write_comparison(runs, {"Sim 1", "Sim 3"}, options);
+  for (const char* name : {"compare_energy", "compare_positions", "compare_moving",
+                           "compare_mean_velocity", "compare_trigger_intervals"}) {
+    INFO(name);
+    CHECK(fs::exists(options.out_dir / (std::string(name) + ".dat")));
+    CHECK(fs::exists(options.out_dir / (std::string(name) + ".gp")));
+  }
+  const auto e = test::parse_dat(options.out_dir / "compare_energy.dat");
+  REQUIRE(e.blocks.size() == 2);
+  CHECK(e.blocks[0].size() == static_cast<std::size_t>(c1.timeseries_rows));
+  CHECK(e.blocks[1].size() == static_cast<std::size_t>(c2.timeseries_rows));
+  CHECK(header_has(e, "run 2 (Sim 3) scenario: other"));
+  const std::string gp = test::read_all(options.out_dir / "compare_energy.gp");
+  CHECK(gp.find("title 'Sim 3'") != std::string::npos);
+}
+
+TEST_CASE("find_program searches a PATH list", "[export][gnuplot]") {
+  const auto dir = test::scratch_dir("find-program");
+  fs::create_directories(dir / "bin");
+  test::write_text(dir / "bin" / "tool", "#!/bin/sh\n");
+  test::write_text(dir / "plain", "not executable");
+  fs::permissions(dir / "bin" / "tool", fs::perms::owner_all);
+  const std::string path = (dir / "missing").string() + ":" + (dir / "bin").string();
+  CHECK(exporter::find_program("tool", path) == dir / "bin" / "tool");
+  CHECK_FALSE(exporter::find_program("tool", (dir / "missing").string()).has_value());
+  CHECK_FALSE(exporter::find_program((dir / "plain").string(), "").has_value());
+  CHECK_FALSE(exporter::find_program("", path).has_value());
+}
+
+TEST_CASE("with gnuplot installed every script renders a PNG of the right size",
+          "[export][plots][gnuplot]") {
+  if (!exporter::find_gnuplot()) {
+    WARN("gnuplot is not installed: rendering not tested");
+    return;
+  }
+  const auto dir = test::scratch_dir("plots-render");
+  test::FixtureSpec spec;
+  spec.trigger_vs_slope = true;
+  test::write_run_folder(dir / "run", spec);
+  test::write_run_folder(dir / "run2");
+  const auto run = exporter::read_run_folder(dir / "run");
+  const auto run2 = exporter::read_run_folder(dir / "run2");
+  exporter::PlotOptions options;
+  options.out_dir = dir / "plots";
+  options.power_law_bootstrap = 20;
+  options.style = {960, 600, 14};
+  const auto report = exporter::write_plots(run, options);
+  const auto compare = exporter::write_comparison({run, run2}, {"A", "B"}, options);
+  CHECK(report.rendered);
+  for (const auto& n : report.notes) UNSCOPED_INFO(n);
+  for (const auto& n : compare.notes) UNSCOPED_INFO(n);
+  CHECK_FALSE(has_note(report, "not rendered"));
+  CHECK_FALSE(has_note(compare, "not rendered"));
+  CHECK_FALSE(has_note(report, "gnuplot said"));  // no warnings either
+
+  std::vector<std::string> names = kSinglePlots;
+  names.push_back("trigger_vs_slope");
+  for (const char* n : {"compare_energy", "compare_positions", "compare_moving",
+                        "compare_mean_velocity", "compare_trigger_intervals"})
+    names.emplace_back(n);
+  for (const auto& name : names) {
+    INFO(name);
+    const fs::path png = options.out_dir / (name + ".png");
+    REQUIRE(fs::exists(png));
+    const auto [w, h] = png_size(png);
+    CHECK(w == 960);
+    CHECK(h == 600);
+  }
+
+  // The scripts stand alone: another terminal from the shell, in the plots folder.
+  const auto gnuplot = *exporter::find_gnuplot();
+  const std::string cmd = "cd '" + options.out_dir.string() + "' && '" + gnuplot.string() +
+                          "' -e 'term=\"svg\"' energy.gp 2>&1";
+  CHECK(std::system(cmd.c_str()) == 0);
+  const std::string svg = test::read_all(options.out_dir / "energy.svg");
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(svg.find("width=\"960\"") != std::string::npos);
+}
+
+TEST_CASE("a gnuplot that fails is a note, never a crash", "[export][gnuplot]") {
+  const auto dir = test::scratch_dir("gnuplot-fails");
+  test::write_run_folder(dir / "run");
+  const auto run = exporter::read_run_folder(dir / "run");
+  // A stand-in executable that always fails, so the test does not depend on gnuplot itself.
+  test::write_text(dir / "fake-gnuplot", "#!/bin/sh\necho \"line 1: simulated failure\" >&2\nexit 3\n");
+  fs::permissions(dir / "fake-gnuplot", fs::perms::owner_all);
+  exporter::PlotOptions options;
+  options.out_dir = dir / "plots";
+  options.gnuplot = dir / "fake-gnuplot";
+  options.power_law_bootstrap = 0;
+  const auto report = exporter::write_plots(run, options);
+  CHECK(has_note(report, "energy: not rendered: gnuplot failed on energy.gp (exit status 3)"));
+  CHECK(has_note(report, "simulated failure"));
+  CHECK(fs::exists(options.out_dir / "energy.dat"));
+  CHECK(fs::exists(options.out_dir / "energy.gp"));
+
+  const auto r = exporter::run_gnuplot(dir / "fake-gnuplot", dir, "x.gp", std::chrono::milliseconds(5000));
+  CHECK_FALSE(r.ok);
+  CHECK(r.exit_status == 3);
+  test::write_text(dir / "slow", "#!/bin/sh\nsleep 5\n");
+  fs::permissions(dir / "slow", fs::perms::owner_all);
+  const auto slow = exporter::run_gnuplot(dir / "slow", dir, "x.gp", std::chrono::milliseconds(200));
+  CHECK_FALSE(slow.ok);
+  CHECK(slow.error.find("did not finish") != std::string::npos);
+}
