@@ -19,3 +19,16 @@ rainslide_layer_tests(script rainslide_script)
 rainslide_layer_tests(export rainslide_export)
 rainslide_layer_tests(tui rainslide_tui)
 rainslide_layer_tests(app rainslide_app_core)
+
+# Shell tests that drive the real binary.
+add_test(NAME "app: command line" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/cli.sh" $<TARGET_FILE:rainslide>)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh")
+  add_test(NAME "app: terminal UI in tmux"
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
+                   "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/reproduction.sh")
+  add_test(NAME "app: paper reproduction (short horizons)"
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reproduction.sh" $<TARGET_FILE:rainslide>
+           WORKING_DIRECTORY "${RAINSLIDE_SOURCE_DIR}")
+endif()

@@ -58,7 +58,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
                ": a particle model of rain-induced shallow landslides, for the classroom.\n"
                "Without a subcommand it opens the live view (headless summary when stdout is "
                "not a terminal)."};
-  app.set_version_flag("--version", version_string());
+  app.set_version_flag("--version", "rainslide " + version_string());
   std::vector<std::string> live_sets, run_sets;
   add_run_options(app, request, live_sets);
 

@@ -199,7 +199,7 @@ std::string Runner::export_now() {
     const exporter::PlotReport report = exporter::write_plots(data, plot_options);
     std::ostringstream m;
     m << "plots: " << report.written.size() << " files in " << plot_options.out_dir.string();
-    for (const auto& note : report.notes) m << "; " << note;
+    for (const auto& note : report.notes) m << "\n  note: " << note;
     return m.str();
   } catch (const std::exception& error) {
     return std::string("export failed: ") + error.what();
