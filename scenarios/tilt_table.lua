@@ -5,7 +5,8 @@
 -- lesson pauses the run.
 scenario { name = "tilt_table", preset = "sim1", horizon = 200 }
 
-set { cohesion = 0, cohesion_noise = 0, rain_intensity = 0, slope_angle = 35 }
+set { cohesion = 0, cohesion_noise = 0, rain_intensity = 0, slope_angle = 35,
+      friction_spread = 0.1 }   -- a fairly uniform table top
 
 lesson(function()
   while param("slope_angle") < 60 do

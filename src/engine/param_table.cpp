@@ -164,17 +164,26 @@ const ParamInfo* find_param(std::string_view name) {
   return nullptr;
 }
 
-std::string nearest_param(std::string_view name) {
+std::string nearest_name(std::string_view name, std::span<const std::string_view> candidates) {
   std::string best;
   std::size_t best_distance = static_cast<std::size_t>(-1);
-  for (const auto& info : param_table()) {
-    const std::size_t d = edit_distance(name, info.name);
+  for (const auto candidate : candidates) {
+    const std::size_t d = edit_distance(name, candidate);
     if (d < best_distance) {
       best_distance = d;
-      best = info.name;
+      best = candidate;
     }
   }
   return best;
+}
+
+std::string nearest_param(std::string_view name) {
+  static const std::vector<std::string_view> names = [] {
+    std::vector<std::string_view> v;
+    for (const auto& info : param_table()) v.push_back(info.name);
+    return v;
+  }();
+  return nearest_name(name, names);
 }
 
 void set_param(Params& params, std::string_view name, const ParamValue& value) {

@@ -30,6 +30,8 @@ std::span<const ParamInfo> param_table();
 const ParamInfo* find_param(std::string_view name);
 // The known name closest to `name` (edit distance), for "did you mean ...?".
 std::string nearest_param(std::string_view name);
+// The candidate closest to `name` by edit distance (the first of equals); "" if none.
+std::string nearest_name(std::string_view name, std::span<const std::string_view> candidates);
 
 // Set / get by name. Throws std::invalid_argument naming the parameter on an unknown name, a
 // value of the wrong type, a non-integral int, or an unknown choice. Range checks are validate()'s.

@@ -44,7 +44,9 @@ struct Params {
 
   // --- gravity (Eq. 4) ---
   Real gravity = 9.81;              // [length/time^2] g
-  Real slope_angle = 45.0;          // [deg] alpha; the paper does not state it (our choice)
+  Real slope_angle = 22.0;          // [deg] alpha; not stated in the paper. 22: tan(alpha) lies
+                                    // between mu_s,wet (1 - s) and mu_d,wet (1 + s), so sliders can
+                                    // stop again on rough cells (stick-slip, docs/reproduction.md)
 
   // --- interaction (Eqs. 6-7) ---
   Potential potential = Potential::kLennardJones12_6;
@@ -58,10 +60,13 @@ struct Params {
   Real static_friction_wet = 0.7;   // mu_s^(inf)
   Real dynamic_friction_dry = 0.65; // mu_d^(0)
   Real dynamic_friction_wet = 0.34; // mu_d^(inf)
-  Real lubrication_rate = 0.01;     // [1/time] w0 of Eq. 9 (our choice)
+  Real lubrication_rate = 1e-3;     // [1/time] w0 of Eq. 9; not stated. 1e-3: friction keeps
+                                    // falling over the paper's t = 3000 (0.01 is wet by t ~ 400)
   Lubrication lubrication = Lubrication::kRainDriven;
-  Real friction_spread = 0.1;       // relative half-width of the quenched friction factor field:
-                                    // factor uniform in [1 - s, 1 + s], per surface cell
+  Real friction_spread = 0.6;       // relative half-width of the quenched friction factor field:
+                                    // factor uniform in [1 - s, 1 + s], per surface cell. Not stated;
+                                    // Table 1 has mu_d ~ mu_s / 2, so a slider can stop only if
+                                    // (1 + s) / (1 - s) > 2, i.e. s > 1/3 (docs/reproduction.md)
 
   // --- cohesion (Eq. 1, 2): c' = cohesion + cohesion_noise * u, u uniform in [0, 1) ---
   Real cohesion = 0.01;             // [force] c', Table 1

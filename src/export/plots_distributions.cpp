@@ -120,6 +120,18 @@ void energy_distribution_plot(PlotSink& sink, const Series& s) {
   plot.setup.push_back("set xlabel 'kinetic energy [model units]'");
   plot.setup.push_back("set ylabel 'frequency (steps per bin)'");
   plot.setup.push_back("set logscale y");
+  {
+    // The y range follows the data, so a fit line cannot squash them into the top of the plot.
+    std::size_t lo = 0, hi = 0;
+    for (const std::size_t c : h.counts) {
+      if (c == 0) continue;
+      lo = lo == 0 ? c : std::min(lo, c);
+      hi = std::max(hi, c);
+    }
+    if (hi > 0)
+      plot.setup.push_back("set yrange [" + gp_number(0.3 * static_cast<double>(lo)) + ":" +
+                           gp_number(3.0 * static_cast<double>(hi)) + "]");
+  }
   plot.setup.push_back("set format x '%g'");
   plot.setup.push_back("set format y '%g'");
   plot.setup.push_back("set key bottom left");
@@ -168,7 +180,15 @@ void trigger_intervals_plot(PlotSink& sink, const std::vector<Series>& series,
   plot.setup.push_back("set logscale xy");
   plot.setup.push_back("set format x '%g'");
   plot.setup.push_back("set format y '%g'");
-  plot.setup.push_back("set key bottom left");
+  // One run: the fits' legend fits bottom left; several runs need the room outside.
+  if (series.size() > 1) {
+    const std::size_t entries = 3 * series.size();  // histogram and two fits per run
+    plot.setup.push_back("set key at screen 0.5, screen 0.01 center bottom vertical maxrows " +
+                         std::to_string(entries));
+    plot.setup.push_back("set bmargin " + std::to_string(4 + (13 * entries + 9) / 10));
+  } else {
+    plot.setup.push_back("set key bottom left");
+  }
   plot.setup.push_back("set samples 500");
   std::string cmd;
   const bool single = series.size() == 1;

@@ -79,7 +79,8 @@ void position_axes(Plot& plot) {
   plot.setup.push_back("set xlabel 'x, downslope → [model units]'");
   plot.setup.push_back("set ylabel 'y, across the slope [model units]'");
   plot.setup.push_back("set size ratio -1");
-  plot.setup.push_back("set key outside right top");
+  // Below the map, so the map can use the whole width of a slide.
+  plot.setup.push_back("set key outside bottom center horizontal");
   plot.setup.push_back("set grid front");
 }
 
@@ -174,7 +175,7 @@ void compare_positions_plot(PlotSink& sink, const std::vector<Series>& series) {
         const int index = plot.dat.add_block(std::move(b));
         cmd += std::string(cmd.empty() ? "plot " : ", \\\n     ") + gp_quote(plot.name + ".dat") +
                " index " + std::to_string(index) +
-               " using 1:2 with points pt 7 ps 2.2 lc rgb '#c8c8c8' title " +
+               " using 1:2 with points pt 7 ps 1.4 lc rgb '#c8c8c8' title " +
                gp_quote(who + " on the slope, grey area (" + std::to_string(n) + ")");
       }
     } else {

@@ -1,6 +1,8 @@
 // Context helpers: error storage, clocks, message limits, nearest-name suggestions.
 #include "script/context.hpp"
 
+#include "engine/param_table.hpp"
+
 #include <algorithm>
 #include <cstring>
 
@@ -47,32 +49,8 @@ Context& context(lua_State* L) { return **static_cast<Context**>(lua_getextraspa
 
 int raise(lua_State* L, Context& c) { return luaL_error(L, "%s", c.error.c_str()); }
 
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string nearest(std::string_view name, const std::vector<std::string_view>& candidates) {
-  std::string best;
-  std::size_t best_distance = static_cast<std::size_t>(-1);
-  for (auto candidate : candidates) {
-    const std::size_t d = edit_distance(name, candidate);
-    if (d < best_distance) {
-      best_distance = d;
-      best = candidate;
-    }
-  }
-  return best;
+  return engine::nearest_name(name, candidates);
 }
 
 Site site_of(lua_State* L, int idx) {

@@ -167,8 +167,7 @@ bool guarded(Context& c, F&& work) noexcept {
 // Raises c.error at the calling script line ("file:line: " is added by luaL_error).
 int raise(lua_State* L, Context& c);
 
-// Levenshtein distance, for "did you mean ...?".
-std::size_t edit_distance(std::string_view a, std::string_view b);
+
 // The candidate closest to name.
 std::string nearest(std::string_view name, const std::vector<std::string_view>& candidates);
 

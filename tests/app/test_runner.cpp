@@ -73,7 +73,10 @@ TEST_CASE("the same scenario and seed give byte-identical outputs through the ru
   auto run = [](const std::string& name, std::uint64_t seed) {
     const auto dir = fresh_dir(name);
     app::RunOptions o = small_run("sim1", dir);
-    o.overrides.emplace_back("rain_rate", "0.5");  // motion within the horizon
+    // Steep and fast: motion within the horizon, whatever the defaults.
+    for (auto kv : {std::pair{"rain_rate", "0.5"}, {"slope_angle", "45"}, {"friction_spread", "0.1"},
+                    {"lubrication_rate", "0.05"}})
+      o.overrides.emplace_back(kv.first, kv.second);
     o.until = 30;
     o.seed = seed;
     app::Runner runner(o);
@@ -143,6 +146,7 @@ TEST_CASE("frames written as extended XYZ start a new run where the old one was"
   const auto dir = fresh_dir("frames");
   app::RunOptions o = small_run("sim1", dir);
   o.overrides.emplace_back("rain_rate", "0.5");
+  o.overrides.emplace_back("slope_angle", "45");
   o.frame_interval = 5;
   o.until = 20;
   engine::Particles last;

@@ -22,4 +22,21 @@ inline engine::Params single_particle(double slope_deg, double cohesion, double 
   return p;
 }
 
+// A small slope where avalanches happen within a few thousand steps, whatever the defaults:
+// steep (tan 45 = 1 > mu_s wet), fast rain, weak cohesion.
+inline engine::Params active_slope(int n, double length) {
+  engine::Params p;
+  p.grid_nx = p.grid_ny = n;
+  p.slope_length = length;
+  p.slope_width = n;
+  p.slope_angle = 45;
+  p.lubrication_rate = 0.05;
+  p.friction_spread = 0.3;
+  p.rain_rate = 0.3;
+  p.cohesion = 0.001;
+  p.cohesion_noise = 0.001;
+  p.epsilon = 1e-3;
+  return p;
+}
+
 }  // namespace rainslide::test

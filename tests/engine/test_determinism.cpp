@@ -3,19 +3,14 @@
 #include <cstring>
 
 #include "engine/simulation.hpp"
+#include "engine_test_support.hpp"
 
 using namespace rainslide;
 
 namespace {
 
 engine::Simulation run(std::uint64_t seed) {
-  engine::Params p;
-  p.grid_nx = p.grid_ny = 16;
-  p.slope_length = 40;
-  p.slope_width = 16;
-  p.rain_rate = 0.2;
-  p.cohesion = 0.001;
-  p.friction_spread = 0.3;
+  engine::Params p = test::active_slope(16, 40);
   p.seed = seed;
   engine::Simulation sim(p);
   for (int s = 0; s < 3000; ++s) sim.step();

@@ -5,6 +5,7 @@
 #include "engine/cell_list.hpp"
 #include "engine/rng.hpp"
 #include "engine/simulation.hpp"
+#include "engine_test_support.hpp"
 
 using namespace rainslide;
 using engine::Real;
@@ -65,15 +66,7 @@ TEST_CASE("the pair potential has its minimum at contact 2r by default") {
 }
 
 TEST_CASE("the simulation's incremental forces equal the brute force during avalanches") {
-  engine::Params p;
-  p.grid_nx = p.grid_ny = 20;
-  p.slope_length = 60;
-  p.slope_width = 20;
-  p.cohesion = 0.0005;
-  p.cohesion_noise = 0.0005;
-  p.friction_spread = 0.4;
-  p.rain_rate = 0.2;  // fast rain: events within a few hundred steps
-  p.epsilon = 1e-3;
+  const engine::Params p = test::active_slope(20, 60);
   engine::Simulation sim(p);
   int checked = 0, checked_full = 0;
   for (int step = 0; step < 3000 && checked < 40; ++step) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/simulation.hpp"
+#include "engine_test_support.hpp"
 
 using namespace rainslide;
 
@@ -75,13 +76,7 @@ TEST_CASE("no rain, no water; intensity changes take effect at the next step") {
 }
 
 TEST_CASE("particles on the slope plus those that left always make N") {
-  engine::Params p;
-  p.grid_nx = p.grid_ny = 16;
-  p.slope_length = 40;
-  p.slope_width = 16;
-  p.rain_rate = 0.3;
-  p.cohesion = 0.001;
-  engine::Simulation sim(p);
+  engine::Simulation sim(test::active_slope(16, 40));
   const int n = sim.particles().size();
   int left = 0;
   for (int s = 0; s < 4000; ++s) {
@@ -97,12 +92,7 @@ TEST_CASE("particles on the slope plus those that left always make N") {
 }
 
 TEST_CASE("time-scale separation: the rain clock stands still while anything slides") {
-  engine::Params p;
-  p.grid_nx = p.grid_ny = 10;
-  p.slope_length = 30;
-  p.slope_width = 10;
-  p.rain_rate = 0.3;
-  p.cohesion = 0.001;
+  engine::Params p = test::active_slope(10, 30);
   for (bool separation : {true, false}) {
     p.time_scale_separation = separation;
     engine::Simulation sim(p);
