@@ -22,13 +22,14 @@ rainslide_layer_tests(app rainslide_app_core)
 
 # Shell tests that drive the real binary.
 add_test(NAME "app: command line" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/cli.sh" $<TARGET_FILE:rainslide>)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh")
-  add_test(NAME "app: terminal UI in tmux"
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
-                   "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")
-endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/app/reproduction.sh")
-  add_test(NAME "app: paper reproduction (short horizons)"
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reproduction.sh" $<TARGET_FILE:rainslide>
-           WORKING_DIRECTORY "${RAINSLIDE_SOURCE_DIR}")
-endif()
+add_test(NAME "app: live view end-to-end (tmux)"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
+                 "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")
+# 77: tmux missing (tools/install-deps.sh installs it); the UI test drives real key presses.
+set_tests_properties("app: live view end-to-end (tmux)" PROPERTIES
+  SKIP_RETURN_CODE 77 TIMEOUT 180 RUN_SERIAL TRUE)
+add_test(NAME "app: paper reproduction (short horizons)"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reproduction.sh" $<TARGET_FILE:rainslide>
+                 "${CMAKE_CURRENT_BINARY_DIR}/reproduction"
+         WORKING_DIRECTORY "${RAINSLIDE_SOURCE_DIR}")
+set_tests_properties("app: paper reproduction (short horizons)" PROPERTIES TIMEOUT 600)

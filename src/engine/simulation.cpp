@@ -412,21 +412,30 @@ void Simulation::integrate(Real duration) {
 // Half kick v += (F^(a)/M - mu_d g cos(alpha) v_hat) h/2 (Eqs. 10-12); friction stops the
 // particle rather than reversing it.
 void Simulation::kick(Real half_step) {
-  for (int i : movers_) {
-    const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-    Real vx = particles_.vx[i] + (g_sin_[i] + particles_.fx[i] / total_mass) * half_step;
-    Real vy = particles_.vy[i] + (particles_.fy[i] / total_mass) * half_step;
-    const Real speed = std::sqrt(vx * vx + vy * vy);
-    const Real friction_dv = derived_.dynamic_friction * factor_[i] * g_cos_[i] * half_step;
-    if (speed > friction_dv) {
-      const Real keep = 1 - friction_dv / speed;
-      vx *= keep;
-      vy *= keep;
-    } else {
-      vx = vy = 0;
+  // Raw pointers: the arrays cannot alias, and the compiler would reload them through `this`.
+  Real* vx = particles_.vx.data();
+  Real* vy = particles_.vy.data();
+  const Real* fx = particles_.fx.data();
+  const Real* fy = particles_.fy.data();
+  const Real* dry = particles_.dry_mass.data();
+  const Real* water = particles_.water.data();
+  const Real* g_sin = g_sin_.data();
+  const Real* g_cos = g_cos_.data();
+  const Real* factor = factor_.data();
+  const Real mu_d = derived_.dynamic_friction;
+  for (const int i : movers_) {
+    const Real inverse_mass = 1 / (dry[i] + water[i]);
+    Real ux = vx[i] + (g_sin[i] + fx[i] * inverse_mass) * half_step;
+    Real uy = vy[i] + fy[i] * inverse_mass * half_step;
+    if (mu_d > 0) {
+      const Real speed = std::sqrt(ux * ux + uy * uy);
+      const Real friction_dv = mu_d * factor[i] * g_cos[i] * half_step;
+      const Real keep = speed > friction_dv ? 1 - friction_dv / speed : 0;
+      ux *= keep;
+      uy *= keep;
     }
-    particles_.vx[i] = vx;
-    particles_.vy[i] = vy;
+    vx[i] = ux;
+    vy[i] = uy;
   }
 }
 

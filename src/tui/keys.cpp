@@ -1,0 +1,74 @@
+// The key bindings, in htop/btop and media-player conventions.
+#include "tui/keys.hpp"
+
+#include <array>
+
+namespace rainslide::tui {
+
+namespace {
+using A = Action;
+namespace k = keys;
+constexpr std::array kTable{
+    KeyBinding{'q', "q", "quit (the run's files are flushed)", A::kQuit},
+    KeyBinding{'?', "?", "this help", A::kHelp},
+    KeyBinding{k::kF1, "F1", "this help", A::kHelp},
+    KeyBinding{k::kEscape, "Esc", "close help / cancel the : line", A::kCloseOverlay},
+    KeyBinding{' ', "space", "pause / resume", A::kPauseResume},
+    KeyBinding{'.', ".", "single step (dt), pauses", A::kStep},
+    KeyBinding{'n', "n", "single step (dt), pauses", A::kStep},
+    KeyBinding{'+', "+", "faster (more sim time per second)", A::kFaster},
+    KeyBinding{'=', "=", "faster (more sim time per second)", A::kFaster},
+    KeyBinding{'-', "-", "slower", A::kSlower},
+    KeyBinding{'r', "r", "rain on / off", A::kToggleRain},
+    KeyBinding{'v', "v", "next view", A::kNextView},
+    KeyBinding{k::kTab, "Tab", "next view", A::kNextView},
+    KeyBinding{'V', "V", "previous view", A::kPreviousView},
+    KeyBinding{k::kBackTab, "S-Tab", "previous view", A::kPreviousView},
+    KeyBinding{k::kLeft, "Left", "pan left (upslope)", A::kPanLeft},
+    KeyBinding{'h', "h", "pan left (upslope)", A::kPanLeft},
+    KeyBinding{k::kRight, "Right", "pan right (downslope)", A::kPanRight},
+    KeyBinding{'l', "l", "pan right (downslope)", A::kPanRight},
+    KeyBinding{k::kUp, "Up", "pan up", A::kPanUp},
+    KeyBinding{'k', "k", "pan up", A::kPanUp},
+    KeyBinding{k::kDown, "Down", "pan down", A::kPanDown},
+    KeyBinding{'j', "j", "pan down", A::kPanDown},
+    KeyBinding{'z', "z", "zoom in", A::kZoomIn},
+    KeyBinding{'Z', "Z", "zoom out", A::kZoomOut},
+    KeyBinding{'0', "0", "whole slope", A::kZoomFit},
+    KeyBinding{'f', "f", "follow a moving particle / stop (or click one)", A::kFollow},
+    KeyBinding{'e', "e", "export data and plots now", A::kExport},
+    KeyBinding{'R', "R", "reload the scenario file and restart", A::kReload},
+    KeyBinding{k::kCtrlL, "C-l", "redraw the screen", A::kRedraw},
+    KeyBinding{':', ":", "Lua line, e.g. :rain(0)  (Up/Down: history)", A::kCommandLine},
+};
+}  // namespace
+
+std::span<const KeyBinding> key_table() { return kTable; }
+
+std::optional<Action> action_for(Key key) {
+  for (const KeyBinding& b : kTable)
+    if (b.key == key) return b.action;
+  return std::nullopt;
+}
+
+std::vector<HelpLine> help_lines() {
+  std::vector<HelpLine> out;
+  std::vector<Action> seen;
+  for (const KeyBinding& b : kTable) {
+    bool merged = false;
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (seen[i] == b.action) {
+        out[i].keys.push_back(' ');
+        out[i].keys.append(b.name);
+        merged = true;
+        break;
+      }
+    }
+    if (merged) continue;
+    seen.push_back(b.action);
+    out.push_back({std::string(b.name), std::string(b.description)});
+  }
+  return out;
+}
+
+}  // namespace rainslide::tui

@@ -1,0 +1,26 @@
+// Where each pane goes for a given terminal size, and the minimum size the view needs.
+#pragma once
+
+#include "tui/cell_buffer.hpp"
+
+namespace rainslide::tui {
+
+constexpr int kMinWidth = 60;   // below this (or kMinHeight) only the "too small" screen shows
+constexpr int kMinHeight = 20;
+
+struct Layout {
+  int width = 0, height = 0;
+  bool too_small = false;
+  Rect header;  // one row: scenario, state, speed
+  Rect map;     // box around the slope map (the map is map.inner())
+  Rect status;  // box, right column
+  Rect legend;  // box, right column below status
+  Rect chart;   // box, bottom left: kinetic energy and moving count
+  Rect log;     // box, bottom right
+  Rect footer;  // one row: key hints, or the ':' command line
+};
+
+// Panes tile the screen without overlapping. When too_small, only width/height are meaningful.
+Layout compute_layout(int width, int height);
+
+}  // namespace rainslide::tui

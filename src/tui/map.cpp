@@ -1,0 +1,171 @@
+// The slope map: aggregate particles per cell, then one glyph per cell for the current view.
+#include "tui/map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rainslide::tui {
+
+std::vector<MapCell> aggregate(const Snapshot& s, const MapTransform& t) {
+  const Rect& a = t.area;
+  std::vector<MapCell> cells(static_cast<std::size_t>(std::max(0, a.w)) *
+                             static_cast<std::size_t>(std::max(0, a.h)));
+  for (auto& c : cells) c.min_safety = std::numeric_limits<Real>::infinity();
+  auto deposit = [&](int col, int row, Real w) {
+    if (col < 0 || row < 0 || col >= a.w || row >= a.h) return;
+    cells[static_cast<std::size_t>(row) * a.w + col].weight += w;
+  };
+  for (int i = 0; i < s.size(); ++i) {
+    if (!s.on_slope(i)) continue;
+    // Cloud in cell: position in cell units relative to cell centres.
+    const Real u = (s.x[i] - t.x0) / t.per_col - 0.5, v = (s.y[i] - t.y0) / t.per_row - 0.5;
+    const int c0 = static_cast<int>(std::floor(u)), r0 = static_cast<int>(std::floor(v));
+    const Real fu = u - c0, fv = v - r0;
+    deposit(c0, r0, (1 - fu) * (1 - fv));
+    deposit(c0 + 1, r0, fu * (1 - fv));
+    deposit(c0, r0 + 1, (1 - fu) * fv);
+    deposit(c0 + 1, r0 + 1, fu * fv);
+    const int col = t.col(s.x[i]) - a.x, row = t.row(s.y[i]) - a.y;
+    if (col < 0 || row < 0 || col >= a.w || row >= a.h) continue;
+    MapCell& c = cells[static_cast<std::size_t>(row) * a.w + col];
+    ++c.count;
+    c.sum_water += s.water_ratio[i];
+    if (s.status[i] == engine::ParticleStatus::kMoving) {
+      ++c.moving;
+      c.max_speed = std::max(c.max_speed, s.speed(i));
+      c.sum_vx += s.vx[i];
+      c.sum_vy += s.vy[i];
+    } else {
+      c.min_safety = std::min(c.min_safety, s.safety[i]);
+    }
+  }
+  return cells;
+}
+
+namespace {
+
+// Mean of a surface field over the surface cells a map cell covers.
+Real field_mean(const Snapshot& s, const std::vector<Real>& field, Real xa, Real xb, Real ya,
+                Real yb) {
+  if (s.surface_nx == 0 || s.surface_ny == 0) return 0;
+  auto clampi = [](int v, int n) { return std::clamp(v, 0, n - 1); };
+  const int i0 = clampi(static_cast<int>(std::floor(xa / s.surface_cell)), s.surface_nx);
+  const int i1 = clampi(static_cast<int>(std::ceil(xb / s.surface_cell)) - 1, s.surface_nx);
+  const int j0 = clampi(static_cast<int>(std::floor(ya / s.surface_cell)), s.surface_ny);
+  const int j1 = clampi(static_cast<int>(std::ceil(yb / s.surface_cell)) - 1, s.surface_ny);
+  Real sum = 0;
+  int n = 0;
+  for (int i = i0; i <= std::max(i0, i1); ++i)
+    for (int j = j0; j <= std::max(j0, j1); ++j) {
+      sum += field[static_cast<std::size_t>(i) * s.surface_ny + j];
+      ++n;
+    }
+  return sum / n;
+}
+
+}  // namespace
+
+void draw_map(CellBuffer& buf, const MapTransform& t, const Snapshot& s, View view,
+              const ViewScale& scale, const MapOverlay& overlay, const Glyphs& g) {
+  const Rect& a = t.area;
+  buf.fill(a, U' ', {});
+  const std::vector<MapCell> cells = aggregate(s, t);
+  const Real cell_area = t.per_col * t.per_row;
+  const Real initial_density = 1.0 / (s.grid_spacing * s.grid_spacing);
+  for (int row = 0; row < a.h; ++row) {
+    for (int col = 0; col < a.w; ++col) {
+      const int sx = a.x + col, sy = a.y + row;
+      const Real wx = t.world_x(sx), wy = t.world_y(sy);
+      const bool inside = wx >= 0 && wx < s.slope_length && wy >= 0 && wy < s.slope_width;
+      if (!inside) continue;  // beyond the domain: blank
+      const MapCell& c = cells[static_cast<std::size_t>(row) * a.w + col];
+      const bool moving = c.moving > 0;
+      char32_t glyph = U' ';
+      Style style;
+      switch (view) {
+        case View::kState:
+          if (moving) {
+            glyph = moving_glyph(g, c.sum_vx, c.sum_vy, c.max_speed);
+            style = {c.max_speed >= kFastSpeed ? Role::kMovingFast : Role::kMovingSlow, kBold};
+          } else if (c.count > 0) {
+            const bool sparse = c.weight / cell_area / initial_density < kSparseDensity;
+            glyph = sparse ? g.resting_sparse : g.resting;
+            style = {Role::kResting, kNone};
+          }
+          break;
+        case View::kWater:
+          if (c.count > 0) {
+            const int bin = ramp_bin(c.sum_water / c.count, scale);
+            glyph = g.ramp[bin];
+            style = {ramp_role(bin), kNone};
+          }
+          break;
+        case View::kSafety:
+          if (moving) {
+            glyph = moving_glyph(g, c.sum_vx, c.sum_vy, 0);
+            style = {Role::kMovingSlow, kBold};
+          } else if (c.count > 0) {
+            const int bin = safety_bin(c.min_safety);
+            glyph = g.ramp[bin];
+            style = {ramp_role(bin), bin == 4 ? kBold : kNone};
+          }
+          break;
+        case View::kFriction:
+        case View::kCohesion: {
+          const Real xa = t.x0 + col * t.per_col, ya = t.y0 + row * t.per_row;
+          const bool friction = view == View::kFriction;
+          Real v = field_mean(s, friction ? s.surface_friction_factor : s.surface_cohesion, xa,
+                              xa + t.per_col, ya, ya + t.per_row);
+          if (friction) v *= s.static_friction_base;
+          const int bin = ramp_bin(v, scale);
+          glyph = g.ramp[bin];
+          style = {ramp_role(bin), c.count > 0 ? kBold : kDim};
+          break;
+        }
+        case View::kDensity:
+          if (c.weight > 0.05) {
+            const int bin = density_bin(c.weight / cell_area / initial_density);
+            glyph = g.ramp[bin];
+            style = {ramp_role(bin), kNone};
+          }
+          break;
+      }
+      if (glyph == U' ' && s.toe >= 0 && t.col(s.toe) == sx) {
+        glyph = g.toe;
+        style = {Role::kToe, kDim};
+      }
+      buf.put(sx, sy, glyph, style);
+    }
+  }
+  if (overlay.track) {
+    for (const auto& [x, y] : *overlay.track) {
+      const int sx = t.col(x), sy = t.row(y);
+      if (a.contains(sx, sy)) buf.put(sx, sy, g.track, {Role::kTrack, kBold});
+    }
+  }
+  if (overlay.follow >= 0 && overlay.follow < s.size() && s.on_slope(overlay.follow)) {
+    const int sx = t.col(s.x[overlay.follow]), sy = t.row(s.y[overlay.follow]);
+    if (a.contains(sx, sy)) buf.put(sx, sy, g.follow, {Role::kFollow, kBold | kReverse});
+  }
+}
+
+std::optional<int> pick_particle(const Snapshot& s, const MapTransform& t, int col, int row) {
+  if (!t.area.contains(col, row)) return std::nullopt;
+  const Real wx = t.world_x(col), wy = t.world_y(row);
+  // Distances measured in cells, so a click picks what looks nearest on screen.
+  Real best = 1.5 * 1.5;
+  std::optional<int> pick;
+  for (int i = 0; i < s.size(); ++i) {
+    if (!s.on_slope(i)) continue;
+    const Real dx = (s.x[i] - wx) / t.per_col, dy = (s.y[i] - wy) / t.per_row;
+    const Real d2 = dx * dx + dy * dy;
+    if (d2 < best) {
+      best = d2;
+      pick = i;
+    }
+  }
+  return pick;
+}
+
+}  // namespace rainslide::tui

@@ -1,0 +1,263 @@
+// Drawing the panes around the map from the snapshot and the UI state.
+#include "tui/panels.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+namespace rainslide::tui {
+
+namespace {
+constexpr Style kFrameStyle{Role::kFrame, kNone};
+constexpr Style kTitleStyle{Role::kTitle, kBold};
+constexpr Style kLabelStyle{Role::kLabel, kNone};
+constexpr Style kValueStyle{Role::kValue, kBold};
+
+std::string fmt(const char* format, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, value);
+  return buf;
+}
+}  // namespace
+
+std::string format_clock(double time, double dt) {
+  const int decimals = dt > 0 ? std::clamp(static_cast<int>(std::ceil(-std::log10(dt) - 1e-9)), 2, 6) : 2;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, time);
+  return buf;
+}
+
+void draw_box(CellBuffer& buf, const Rect& r, std::string_view title, const Glyphs& g,
+              std::string_view footer) {
+  if (r.w < 2 || r.h < 2) return;
+  const int right = r.x + r.w - 1, bottom = r.y + r.h - 1;
+  for (int x = r.x + 1; x < right; ++x) {
+    buf.put(x, r.y, g.horizontal, kFrameStyle);
+    buf.put(x, bottom, g.horizontal, kFrameStyle);
+  }
+  for (int y = r.y + 1; y < bottom; ++y) {
+    buf.put(r.x, y, g.vertical, kFrameStyle);
+    buf.put(right, y, g.vertical, kFrameStyle);
+  }
+  buf.put(r.x, r.y, g.top_left, kFrameStyle);
+  buf.put(right, r.y, g.top_right, kFrameStyle);
+  buf.put(r.x, bottom, g.bottom_left, kFrameStyle);
+  buf.put(right, bottom, g.bottom_right, kFrameStyle);
+  auto padded = [](std::string_view text) {
+    std::string out(1, ' ');
+    out.append(text);
+    out.push_back(' ');
+    return out;
+  };
+  if (!title.empty()) buf.text(r.x + 2, r.y, padded(title), kTitleStyle, r.w - 4, !g.unicode);
+  if (!footer.empty()) buf.text(r.x + 2, bottom, padded(footer), kLabelStyle, r.w - 4, !g.unicode);
+}
+
+void draw_header(CellBuffer& buf, const Rect& r, const Snapshot& s, const UiState& ui, const Glyphs& g) {
+  buf.fill(r, U' ', {Role::kTitle, kReverse});
+  std::string left = " rainslide  " + s.run.scenario + "  seed " + std::to_string(s.run.seed);
+  int x = r.x + buf.text(r.x, r.y, left, {Role::kTitle, kReverse | kBold}, r.w, !g.unicode);
+  std::string state = "  " + s.run.state;
+  for (auto& c : state) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  const Role state_role = s.run.state == "running" ? Role::kGood
+                          : s.run.state == "paused" ? Role::kWarn
+                          : s.run.state == "completed" ? Role::kInfo : Role::kBad;
+  x += buf.text(x, r.y, state, {state_role, kReverse | kBold}, r.x + r.w - x, !g.unicode);
+  x += buf.text(x, r.y, "  speed " + format_speed(ui.speed()), {Role::kTitle, kReverse},
+                r.x + r.w - x, !g.unicode);
+  std::string hint = "?:help  q:quit ";
+  if (s.run.frames_per_second > 0) hint = fmt("%.0f fps  ", s.run.frames_per_second) + hint;
+  if (r.x + r.w - x > static_cast<int>(hint.size()) + 2)
+    buf.text(r.x + r.w - static_cast<int>(hint.size()), r.y, hint, {Role::kTitle, kReverse}, -1, !g.unicode);
+}
+
+std::vector<StatusLine> status_lines(const Snapshot& s) {
+  const auto& o = s.observables;
+  std::vector<StatusLine> lines;
+  const Role state_role = s.run.state == "running" ? Role::kGood
+                          : s.run.state == "paused" ? Role::kWarn
+                          : s.run.state == "completed" ? Role::kInfo : Role::kBad;
+  lines.push_back({"state", s.run.state, {state_role, kBold}});
+  std::string rain = format_clock(o.rain_time, s.dt);
+  if (s.run.until >= 0) rain += " of " + format_number(s.run.until);
+  lines.push_back({"rain clock", rain, kValueStyle});
+  lines.push_back({"dyn. clock", format_clock(o.dynamics_time, s.dt), kValueStyle});
+  lines.push_back({"step", std::to_string(o.step) + "  (dt " + format_number(s.dt) + ")", kValueStyle});
+  lines.push_back({"rain I", fmt("%g", s.rain_intensity) + (s.rain_intensity > 0 ? "  (raining)" : "  (dry)"),
+                   {s.rain_intensity > 0 ? Role::kInfo : Role::kWarn, kBold}});
+  lines.push_back({"mean mu_s", fmt("%.4f", o.mean_static_friction), kValueStyle});
+  lines.push_back({"mean mu_d", fmt("%.4f", o.mean_dynamic_friction), kValueStyle});
+  lines.push_back({"kinetic E", fmt("%.3e", o.kinetic_energy), kValueStyle});
+  lines.push_back({"moving", std::to_string(o.moving) + "  triggered " + std::to_string(o.triggered),
+                   {o.moving > 0 ? Role::kMovingSlow : Role::kValue, kBold}});
+  lines.push_back({"left", std::to_string(o.left) + "  events " + std::to_string(s.event_count),
+                   kValueStyle});
+  std::string speed = format_speed(s.run.speed);
+  if (!is_max_speed(s.run.speed)) speed += "  behind " + fmt("%.1f", s.run.behind) + " s";
+  lines.push_back({"speed", speed, {s.run.behind > 1 ? Role::kWarn : Role::kValue, kBold}});
+  return lines;
+}
+
+void draw_status(CellBuffer& buf, const Rect& box, const Snapshot& s, const Glyphs& g) {
+  draw_box(buf, box, "status", g);
+  const Rect in = box.inner();
+  const auto lines = status_lines(s);
+  for (int k = 0; k < in.h && k < static_cast<int>(lines.size()); ++k) {
+    const auto& l = lines[static_cast<std::size_t>(k)];
+    buf.text(in.x, in.y + k, l.label, kLabelStyle, in.w, !g.unicode);
+    buf.text(in.x + 11, in.y + k, l.value, l.style, in.w - 11, !g.unicode);
+  }
+}
+
+void draw_legend(CellBuffer& buf, const Rect& box, const std::vector<LegendEntry>& entries,
+                 std::string_view view_title, const Glyphs& g) {
+  draw_box(buf, box, "legend: " + std::string(view_title), g);
+  const Rect in = box.inner();
+  for (int k = 0; k < in.h && k < static_cast<int>(entries.size()); ++k) {
+    const auto& e = entries[static_cast<std::size_t>(k)];
+    if (e.glyph == U' ') {
+      buf.text(in.x, in.y + k, e.text, kLabelStyle, in.w, !g.unicode);
+      continue;
+    }
+    buf.put(in.x + 1, in.y + k, e.glyph, e.style);
+    buf.text(in.x + 3, in.y + k, e.text, {Role::kDefault, kNone}, in.w - 3, !g.unicode);
+  }
+}
+
+namespace {
+
+// Bars from the bottom of `rows` rows: value/max of the full height, eighths via the bar glyphs.
+void bars(CellBuffer& buf, int x, int top, int rows, const std::vector<double>& values, double max,
+          Style style, const Glyphs& g) {
+  if (rows <= 0) return;
+  for (std::size_t c = 0; c < values.size(); ++c) {
+    const int eighths = max > 0 ? static_cast<int>(std::lround(values[c] / max * rows * 8)) : 0;
+    for (int r = 0; r < rows; ++r) {
+      const int level = std::clamp(eighths - 8 * r, 0, 8);  // r counts from the bottom
+      if (level == 0) continue;
+      buf.put(x + static_cast<int>(c), top + rows - 1 - r, g.bars[static_cast<std::size_t>(level)], style);
+    }
+  }
+}
+
+}  // namespace
+
+void draw_chart(CellBuffer& buf, const Rect& box, const History& history, const Glyphs& g) {
+  const Rect in = box.inner();
+  constexpr int kLabel = 4;
+  const auto cols = resample(history.samples(), std::max(0, in.w - kLabel));
+  double ke_max = 0;
+  int mov_max = 0;
+  std::vector<double> ke, mov;
+  for (const auto& s : cols) {
+    ke.push_back(s.kinetic_energy);
+    mov.push_back(s.moving);
+    ke_max = std::max(ke_max, s.kinetic_energy);
+    mov_max = std::max(mov_max, s.moving);
+  }
+  std::string title = "KE max " + format_number(ke_max) + ", moving max " + std::to_string(mov_max);
+  std::string footer;
+  if (!history.samples().empty())
+    footer = "dyn. time 0 .. " + format_number(history.samples().back().time);
+  draw_box(buf, box, title, g, footer);
+  const int ke_rows = (in.h + 1) / 2, mov_rows = in.h - ke_rows;
+  buf.text(in.x, in.y, "KE", kLabelStyle, kLabel, !g.unicode);
+  buf.text(in.x, in.y + ke_rows, "mov", kLabelStyle, kLabel, !g.unicode);
+  bars(buf, in.x + kLabel, in.y, ke_rows, ke, ke_max, {Role::kChartKe, kNone}, g);
+  bars(buf, in.x + kLabel, in.y + ke_rows, mov_rows, mov, mov_max, {Role::kChartMoving, kNone}, g);
+}
+
+std::vector<std::string> wrap_text(std::string_view text, int width, int indent) {
+  std::vector<std::string> out;
+  if (width <= indent) return out;
+  std::size_t start = 0;
+  while (start <= text.size()) {  // hard line breaks first (tracebacks are multi-line)
+    const std::size_t nl = text.find('\n', start);
+    const std::u32string line = decode_utf8(text.substr(start, nl == std::string_view::npos ? text.npos : nl - start));
+    std::size_t pos = 0;
+    bool first = true;
+    do {
+      const std::size_t room = static_cast<std::size_t>(first && out.empty() ? width : width - indent);
+      std::size_t len = std::min(room, line.size() - pos);
+      if (pos + len < line.size()) {  // break at the last space that fits, if any
+        const std::size_t space = line.rfind(U' ', pos + len);
+        if (space != std::u32string::npos && space > pos) len = space - pos;
+      }
+      std::string piece = encode_utf8(line.substr(pos, len));
+      out.push_back(out.empty() ? piece : std::string(static_cast<std::size_t>(indent), ' ') + piece);
+      pos += len;
+      while (pos < line.size() && line[pos] == U' ') ++pos;
+      first = false;
+    } while (pos < line.size());
+    if (nl == std::string_view::npos) break;
+    start = nl + 1;
+  }
+  return out;
+}
+
+void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log, const Glyphs& g) {
+  draw_box(buf, box, "log", g);
+  const Rect in = box.inner();
+  if (in.empty()) return;
+  // Newest at the bottom; walk back from the newest entry until the pane is full.
+  int y = in.y + in.h - 1;
+  for (auto it = log.rbegin(); it != log.rend() && y >= in.y; ++it) {
+    const LogEntry& e = *it;
+    char mark = '-';
+    Style style{Role::kInfo, kNone};
+    switch (e.kind) {
+      case LogEntry::Kind::kInfo: break;
+      case LogEntry::Kind::kScript: mark = '>'; style = {Role::kScript, kNone}; break;
+      case LogEntry::Kind::kEvent: mark = '*'; style = {Role::kEvent, kNone}; break;
+      case LogEntry::Kind::kError: mark = '!'; style = {Role::kError, kBold}; break;
+    }
+    std::string line(1, mark);
+    line += ' ';
+    line += format_number(e.rain_time);
+    line += ' ';
+    line += e.text;
+    const auto rows = wrap_text(line, in.w, 4);
+    for (auto r = rows.rbegin(); r != rows.rend() && y >= in.y; ++r, --y)
+      buf.text(in.x, y, *r, style, in.w, !g.unicode);
+  }
+}
+
+void draw_footer(CellBuffer& buf, const Rect& r, const UiState& ui, const Glyphs& g) {
+  buf.fill(r, U' ', {});
+  if (ui.command.active()) {
+    buf.text(r.x, r.y, ":", {Role::kTitle, kBold}, 1);
+    const std::u32string& text = ui.command.text();
+    const int room = r.w - 2;
+    // Keep the cursor visible: scroll the line left when it gets long.
+    const int offset = std::max(0, ui.command.cursor() - room + 1);
+    for (int k = 0; k + offset < static_cast<int>(text.size()) && k < room; ++k) {
+      char32_t cp = text[static_cast<std::size_t>(k + offset)];
+      if (!g.unicode && cp > 0x7E) cp = U'?';
+      buf.put(r.x + 1 + k, r.y, cp, {Role::kDefault, kNone});
+    }
+    const int cx = r.x + 1 + ui.command.cursor() - offset;
+    const char32_t under = ui.command.cursor() < static_cast<int>(text.size())
+                               ? text[static_cast<std::size_t>(ui.command.cursor())] : U' ';
+    buf.put(cx, r.y, under, {Role::kDefault, kReverse});
+    return;
+  }
+  const std::string hints =
+      " q quit  ? help  space pause  . step  +/- speed  r rain  v view  hjkl pan  z/Z zoom  f follow  e export  R reload  : lua";
+  buf.text(r.x, r.y, hints, kLabelStyle, r.w, !g.unicode);
+}
+
+std::string follow_line(const Snapshot& s, int i) {
+  if (i < 0 || i >= s.size()) return "";
+  std::string id(1, '#');
+  id += std::to_string(i);
+  if (!s.on_slope(i)) return id + " has left the slope";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s (%.2f, %.2f) %s |v| %s w/m %s FoS %s", id.c_str(),
+                s.x[i], s.y[i], s.status[i] == engine::ParticleStatus::kMoving ? "moving" : "at rest",
+                format_number(s.speed(i)).c_str(), format_number(s.water_ratio[i]).c_str(),
+                format_number(s.safety[i]).c_str());
+  return buf;
+}
+
+}  // namespace rainslide::tui

@@ -1,0 +1,75 @@
+// Building the view's snapshot from the simulation's public accessors.
+#include "tui/snapshot.hpp"
+
+#include <cmath>
+
+#include "engine/simulation.hpp"
+
+namespace rainslide::tui {
+
+Real Snapshot::speed(int i) const { return std::hypot(vx[i], vy[i]); }
+
+void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo run) {
+  const engine::Params& params = simulation.params();
+  const engine::Particles& p = simulation.particles();
+  out.run = std::move(run);
+  out.observables = simulation.observables();
+  out.dt = params.dt;
+  out.rain_intensity = params.rain_intensity;
+  out.slope_length = params.slope_length;
+  out.slope_width = params.slope_width;
+  out.toe = params.toe;
+  out.radius = params.radius;
+  out.grid_spacing = params.grid_spacing;
+  out.static_friction_base = simulation.static_friction();
+  out.velocity_threshold = params.velocity_threshold;
+  const auto& events = simulation.events();
+  out.event_count = static_cast<std::int64_t>(events.size());
+  out.last_event_particles = events.empty() ? 0 : events.back().particles;
+
+  const int n = p.size();
+  const auto un = static_cast<std::size_t>(n);
+  for (auto* v : {&out.x, &out.y, &out.vx, &out.vy, &out.water_ratio, &out.safety,
+                  &out.static_friction, &out.cohesion})
+    v->resize(un);
+  out.status.resize(un);
+  for (int i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    out.x[k] = p.x[i];
+    out.y[k] = p.y[i];
+    out.vx[k] = p.vx[i];
+    out.vy[k] = p.vy[i];
+    out.water_ratio[k] = p.water[i] / p.dry_mass[i];
+    out.status[k] = p.status[i];
+    if (p.status[i] == engine::ParticleStatus::kLeft) {
+      out.safety[k] = out.static_friction[k] = out.cohesion[k] = 0;
+      continue;
+    }
+    out.safety[k] = simulation.factor_of_safety(i);
+    out.static_friction[k] = simulation.static_friction_at(i);
+    out.cohesion[k] = simulation.cohesion_at(i);
+  }
+
+  const engine::Surface& s = simulation.surface();
+  out.surface_cell = s.cell;
+  out.surface_nx = s.nx();
+  out.surface_ny = s.ny();
+  const auto cells = static_cast<std::size_t>(s.nx()) * static_cast<std::size_t>(s.ny());
+  out.surface_cohesion.resize(cells);
+  out.surface_friction_factor.resize(cells);
+  for (int i = 0; i < s.nx(); ++i) {
+    for (int j = 0; j < s.ny(); ++j) {
+      const auto k = static_cast<std::size_t>(i) * static_cast<std::size_t>(s.ny()) + j;
+      out.surface_cohesion[k] = s.cohesion(i, j);
+      out.surface_friction_factor[k] = s.friction_factor(i, j);
+    }
+  }
+}
+
+Snapshot make_snapshot(const engine::Simulation& simulation, RunInfo run) {
+  Snapshot out;
+  fill_snapshot(out, simulation, std::move(run));
+  return out;
+}
+
+}  // namespace rainslide::tui

@@ -1,0 +1,80 @@
+// A read-only picture of the run for the view: built from the simulation, never pointing into it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/observables.hpp"
+#include "engine/params.hpp"
+#include "engine/particles.hpp"
+
+namespace rainslide::engine {
+class Simulation;
+}
+
+namespace rainslide::tui {
+
+using engine::Real;
+
+// A line of the log pane (script messages, errors, events, UI notes).
+struct LogEntry {
+  enum class Kind { kInfo, kScript, kEvent, kError } kind = Kind::kInfo;
+  double rain_time = 0;  // [time]
+  std::string text;
+};
+
+// What the live loop knows that the simulation does not.
+struct RunInfo {
+  std::string scenario;      // name shown in the header
+  std::uint64_t seed = 0;
+  double until = -1;         // [time] rain-clock horizon; < 0: none
+  bool paused = false;
+  std::string state = "running";  // "running", "paused", "completed", "script error" ...
+  double speed = 1;          // [sim time / real second] requested
+  double behind = 0;         // [s of real time] how far the simulation lags the requested speed
+  double steps_per_second = 0;  // achieved, over the last second
+  double frames_per_second = 0; // redraws over the last second (0: not measured yet)
+  std::vector<LogEntry> log;    // most recent last
+};
+
+struct Snapshot {
+  RunInfo run;
+  engine::Observables observables;
+  Real dt = 0.01;                 // [time]
+  Real rain_intensity = 0;        // I set now (takes effect from the next step)
+  Real slope_length = 0, slope_width = 0;  // [length] the domain [0, L) x [0, W)
+  Real toe = -1;                  // [length] start of the runout zone; < 0: none
+  Real radius = 0.5;              // [length]
+  Real grid_spacing = 1;          // [length] initial lattice spacing (density 1 / spacing^2)
+  Real static_friction_base = 0;  // mu_s of Eq. 9 now, before the local friction factor
+  Real velocity_threshold = 0;    // [length/time]
+  std::int64_t event_count = 0;
+  std::int64_t last_event_particles = 0;  // particles in the latest event (0 if none)
+
+  // Per particle, indexed by id 0..N-1 (particles that left keep their slot).
+  std::vector<Real> x, y;          // [length]
+  std::vector<Real> vx, vy;        // [length/time]
+  std::vector<Real> water_ratio;   // w_i / m_i, dimensionless
+  std::vector<Real> safety;        // factor of safety (Eq. 2): > 1 holds, < 1 slides; +inf: no load
+  std::vector<Real> static_friction;  // local mu_s
+  std::vector<Real> cohesion;      // [force] local c'
+  std::vector<engine::ParticleStatus> status;
+
+  // The quenched surface fields, row-major with x cells as rows (as engine::Surface).
+  Real surface_cell = 1;           // [length]
+  int surface_nx = 0, surface_ny = 0;
+  std::vector<Real> surface_cohesion;        // [force]
+  std::vector<Real> surface_friction_factor; // multiplies mu_s and mu_d
+
+  [[nodiscard]] int size() const { return static_cast<int>(x.size()); }
+  [[nodiscard]] bool on_slope(int i) const { return status[i] != engine::ParticleStatus::kLeft; }
+  [[nodiscard]] Real speed(int i) const;  // [length/time] |v_i|
+};
+
+// Fills `out` from the simulation (reusing its storage: no allocation once sized) and the run
+// info. Only reads the simulation's public interface.
+void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo run);
+Snapshot make_snapshot(const engine::Simulation& simulation, RunInfo run);
+
+}  // namespace rainslide::tui

@@ -1,0 +1,205 @@
+#!/usr/bin/env bash
+# End-to-end test of the live view: drives the real binary in tmux as a person would.
+#
+#   tests/app/tui_e2e.sh BINARY SCENARIO [EXTRA ARGS...]
+#
+# Starts `BINARY SCENARIO --out DIR --seed 1 [EXTRA ARGS]` in a detached tmux session of 100 x 30
+# on a private tmux server, then: map, status and legend present; pause; single step advances
+# the step counter by exactly one and the dynamics clock by exactly dt = 0.01; `:rain(0)` gives
+# intensity 0; every view cycles; `e` exports and new files appear in DIR; shrinking to 30 x 8
+# shows the size notice; growing back restores the view; `q` exits with status 0 and the
+# terminal is restored (alternate screen off, cursor visible). Then once more in the C locale
+# with NO_COLOR: only ASCII on screen, and SIGTERM exits 143 with the terminal restored.
+# Exit 0 = pass, 1 = fail,
+# 77 = skipped (no tmux), for ctest's SKIP_RETURN_CODE.
+set -euo pipefail
+
+if [[ $# -lt 2 ]]; then
+  echo "usage: $0 BINARY SCENARIO [EXTRA ARGS...]" >&2
+  exit 2
+fi
+command -v tmux >/dev/null || { echo "SKIP: tmux not installed"; exit 77; }
+BIN=$(realpath "$1")
+SCENARIO=$2
+[[ -f $SCENARIO ]] && SCENARIO=$(realpath "$SCENARIO")
+shift 2
+EXTRA=("$@")
+[[ -x $BIN ]] || { echo "FAIL: $BIN is not an executable" >&2; exit 1; }
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/rainslide-e2e.XXXXXX")
+OUT=$WORK/out
+SOCKET=rainslide-e2e-$$      # a private tmux server: never touches the user's sessions
+T=main
+tm() { tmux -L "$SOCKET" "$@"; }
+cleanup() {
+  # A view stuck in a step ignores one signal; the second restores the terminal and exits.
+  local pane_pid child
+  pane_pid=$(tm display-message -p -t "$T" '#{pane_pid}' 2>/dev/null || true)
+  if [[ -n $pane_pid ]]; then
+    for child in $(pgrep -P "$pane_pid" 2>/dev/null || true); do
+      kill -TERM "$child" 2>/dev/null || continue
+      sleep 0.2
+      kill -TERM "$child" 2>/dev/null || continue
+      sleep 0.2
+      kill -KILL "$child" 2>/dev/null || true
+    done
+  fi
+  tm kill-server >/dev/null 2>&1 || true
+  if [[ ${KEEP_WORK:-0} == 1 ]]; then echo "work folder kept: $WORK"; else rm -rf "$WORK"; fi
+}
+trap cleanup EXIT
+
+fail() {
+  echo "FAIL: $*" >&2
+  echo "----- screen -----" >&2
+  tm capture-pane -p -t "$T" >&2 2>/dev/null || true
+  echo "------------------" >&2
+  exit 1
+}
+pass() { echo "ok: $*"; }
+screen() { tm capture-pane -p -t "$T"; }
+
+# wait_for REGEX [SECONDS]: until the screen matches (extended regex).
+wait_for() {
+  local regex=$1 limit=${2:-10} i
+  for ((i = 0; i < limit * 20; i++)); do
+    if screen | grep -Eq -- "$regex"; then return 0; fi
+    sleep 0.05
+  done
+  fail "timed out after ${limit}s waiting for /$regex/"
+}
+
+# value LABEL: the first number after a status label, e.g. value "step".
+value() {
+  screen | sed -nE "s/.*│?$1 +([0-9.eE+-]+).*/\1/p; s/.*\|$1 +([0-9.eE+-]+).*/\1/p" | head -n 1
+}
+
+# The wrapper records the exit status, then marks the pane so the restored terminal can be seen.
+{
+  echo '#!/usr/bin/env bash'
+  printf '%q ' "$BIN" "$SCENARIO" --out "$OUT" --seed 1 ${EXTRA[@]+"${EXTRA[@]}"}
+  echo
+} >"$WORK/run.sh"
+cat >>"$WORK/run.sh" <<WRAP
+echo \$? > "$WORK/status"
+echo AFTER-EXIT
+exec sleep 600
+WRAP
+chmod +x "$WORK/run.sh"
+
+# A UTF-8 locale and a 256-colour terminal, as in a classroom; NO_COLOR must not leak in.
+tm -f /dev/null new-session -d -s "$T" -x 100 -y 30 \
+  "env -u NO_COLOR LC_ALL=C.UTF-8 TERM=tmux-256color $WORK/run.sh"
+tm set-option -t "$T" remain-on-exit on >/dev/null
+
+# 1. The screen appears; pause at once so the run stays put while we look.
+wait_for 'status' 15
+tm send-keys -t "$T" Space
+wait_for 'PAUSED' 5
+pass "live view started and paused"
+
+# 2. Map, status and legend.
+screen | grep -q 'slope: at rest / moving' || fail "no map title"
+screen | grep -q '●' || fail "no particles on the map"
+for label in 'rain clock' 'dyn. clock' 'step' 'rain I' 'mean mu_s' 'mean mu_d' 'kinetic E' 'moving' 'left'; do
+  screen | grep -q "$label" || fail "status lacks '$label'"
+done
+screen | grep -q 'legend: at rest / moving' || fail "no legend"
+screen | grep -q 'at rest (held by friction)' || fail "legend has no entries"
+pass "map, status and legend present"
+
+# 3. Single step: exactly one step, exactly dt on the dynamics clock.
+sleep 0.3
+step0=$(value step)
+dyn0=$(value 'dyn\. clock')
+[[ -n $step0 && -n $dyn0 ]] || fail "cannot read step / dynamics clock"
+sleep 0.3
+[[ $(value step) == "$step0" ]] || fail "still running while paused"
+tm send-keys -t "$T" .
+for ((i = 0; i < 100; i++)); do [[ $(value step) != "$step0" ]] && break; sleep 0.05; done
+step1=$(value step)
+dyn1=$(value 'dyn\. clock')
+[[ $step1 -eq $((step0 + 1)) ]] || fail "single step went from step $step0 to $step1"
+expected=$(awk -v t="$dyn0" 'BEGIN { printf "%.2f", t + 0.01 }')
+[[ $dyn1 == "$expected" ]] || fail "dynamics clock went from $dyn0 to $dyn1, expected $expected"
+sleep 0.3
+[[ $(value step) == "$step1" ]] || fail "kept running after a single step"
+pass "single step: step $step0 -> $step1, dynamics clock $dyn0 -> $dyn1"
+
+# 4. Stop the rain from the ':' line.
+tm send-keys -t "$T" :
+wait_for '^:' 3
+tm send-keys -t "$T" -l 'rain(0)'
+tm send-keys -t "$T" Enter
+tm send-keys -t "$T" .   # one step, in case the command takes effect at the next step
+wait_for 'rain I +0 +\(dry\)' 5
+pass "':rain(0)' stopped the rain"
+
+# 5. Every view, and back to the first.
+for view in 'water content' 'factor of safety' 'static friction field' 'cohesion field' \
+  'particle density' 'at rest / moving'; do
+  tm send-keys -t "$T" v
+  wait_for "slope: $view" 3
+  screen | grep -q 'legend: ' || fail "no legend in view '$view'"
+done
+tm send-keys -t "$T" Tab
+wait_for 'slope: water content' 3
+tm send-keys -t "$T" V
+wait_for 'slope: at rest / moving' 3
+pass "all six views cycle (v, Tab, V)"
+
+# 6. Export: new files appear in the output folder.
+mkdir -p "$OUT"
+touch "$WORK/before-export"
+sleep 1.1   # file times have a resolution of at most a second on some file systems
+tm send-keys -t "$T" e
+found=""
+for ((i = 0; i < 600; i++)); do
+  found=$(find "$OUT" -type f -newer "$WORK/before-export" | head -n 5)
+  [[ -n $found ]] && break
+  sleep 0.05
+done
+[[ -n $found ]] || fail "export wrote nothing into $OUT"
+sleep 0.5
+pass "export wrote: $(find "$OUT" -type f -newer "$WORK/before-export" -printf '%P ' | head -c 300)"
+
+# 7. Too small, then back.
+tm resize-window -t "$T" -x 30 -y 8
+wait_for 'terminal too small: 30 x 8' 5
+screen | grep -q 'need ' || fail "the size notice does not say what it needs"
+pass "30 x 8 shows the size notice"
+tm resize-window -t "$T" -x 100 -y 30
+wait_for 'slope: at rest / moving' 5
+wait_for 'legend: ' 5
+pass "100 x 30 restores the view"
+
+# 8. Quit: exit status 0 and the terminal restored.
+tm send-keys -t "$T" q
+for ((i = 0; i < 200; i++)); do [[ -s $WORK/status ]] && break; sleep 0.05; done
+[[ -s $WORK/status ]] || fail "did not exit within 10 s of 'q'"
+status=$(cat "$WORK/status")
+[[ $status == 0 ]] || fail "exit status $status after 'q'"
+wait_for 'AFTER-EXIT' 5
+[[ $(tm display-message -p -t "$T" '#{alternate_on}') == 0 ]] || fail "still on the alternate screen"
+[[ $(tm display-message -p -t "$T" '#{cursor_flag}') == 1 ]] || fail "cursor left hidden"
+pass "q: exit status 0, terminal restored"
+
+# 9. A plain terminal: C locale (ASCII glyphs) and NO_COLOR; then SIGTERM restores it too.
+rm -f "$WORK/status"
+tm respawn-pane -k -t "$T" "env NO_COLOR=1 LC_ALL=C TERM=tmux-256color $WORK/run.sh"
+wait_for 'status' 15
+screen | grep -q '+- slope: at rest / moving' || fail "no ASCII frame in the C locale"
+if screen | LC_ALL=C grep -q '[^ -~]'; then fail "non-ASCII output in the C locale"; fi
+[[ $(tm display-message -p -t "$T" '#{alternate_on}') == 1 ]] || fail "the view is not on the alternate screen"
+pane_pid=$(tm display-message -p -t "$T" '#{pane_pid}')
+app_pid=$(pgrep -P "$pane_pid" | head -n 1)
+[[ -n $app_pid ]] || fail "cannot find the process of the view"
+kill -TERM "$app_pid"
+for ((i = 0; i < 200; i++)); do [[ -s $WORK/status ]] && break; sleep 0.05; done
+[[ -s $WORK/status ]] || fail "did not exit within 10 s of SIGTERM"
+status=$(cat "$WORK/status")
+[[ $status == 143 ]] || fail "exit status $status after SIGTERM, expected 143 (128 + 15)"
+wait_for 'AFTER-EXIT' 5
+[[ $(tm display-message -p -t "$T" '#{alternate_on}') == 0 ]] || fail "SIGTERM left the alternate screen on"
+pass "C locale + NO_COLOR: ASCII only; SIGTERM: exit 143, terminal restored"
+echo "PASS: tui end-to-end"
