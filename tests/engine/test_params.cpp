@@ -37,7 +37,7 @@ TEST_CASE("bad parameters are rejected and named") {
   rejects([&](auto& p) { p.cohesion = std::numeric_limits<double>::infinity(); }, "parameter cohesion");
 }
 
-TEST_CASE("the defaults and every preset are valid; an unknown preset lists the known ones") {
+TEST_CASE("the defaults and every preset are valid - an unknown preset lists the known ones") {
   for (const auto& name : engine::preset_names()) CHECK_NOTHROW(engine::validate(engine::preset(name)));
   CHECK_THROWS_WITH(engine::preset("sim9"), Contains("unknown preset 'sim9'") && Contains("sim1b"));
   CHECK(engine::preset("sim2").cohesion == 1.0);              // Table 1
@@ -45,7 +45,7 @@ TEST_CASE("the defaults and every preset are valid; an unknown preset lists the 
   CHECK(engine::preset_rain_stop_time("sim1b") == 20);
 }
 
-TEST_CASE("parameters by name: types, choices, suggestions") {
+TEST_CASE("parameters by name: types - choices - suggestions") {
   engine::Params p;
   engine::set_param(p, "slope_angle", 40.0);
   CHECK(p.slope_angle == 40);

@@ -29,7 +29,7 @@ std::pair<double, double> one_step_intake(const engine::Params& p) {
 
 }  // namespace
 
-TEST_CASE("multiplicative rain: dM = M I u dt, u uniform in [0, rain_rate)") {
+TEST_CASE("multiplicative rain: dM = M I u dt - u uniform in (0 - rain_rate)") {
   engine::Params p = quiet_slope(100);  // 10^4 particles
   p.rain_intensity = 2;
   const double scale = p.mass * p.rain_intensity * p.rain_rate * p.dt;  // dM = scale * U[0,1)
@@ -42,7 +42,7 @@ TEST_CASE("multiplicative rain: dM = M I u dt, u uniform in [0, rain_rate)") {
         4 * scale * scale * std::sqrt((1.0 / 80 - 1.0 / 144) / n));
 }
 
-TEST_CASE("additive rain: dw = I u dt, u uniform in [0, rain_mass_rate)") {
+TEST_CASE("additive rain: dw = I u dt - u uniform in (0 - rain_mass_rate)") {
   engine::Params p = quiet_slope(100);
   p.rain_mode = engine::RainMode::kAdditive;
   p.rain_intensity = 0.5;
@@ -63,7 +63,7 @@ TEST_CASE("multiplicative rain compounds: mean mass after k steps is m (1 + I r 
   CHECK(mean_mass == Approx(expected).epsilon(0.002));
 }
 
-TEST_CASE("no rain, no water; intensity changes take effect at the next step") {
+TEST_CASE("no rain - no water - intensity changes take effect at the next step") {
   engine::Params p = quiet_slope(10);
   p.rain_intensity = 0;
   engine::Simulation sim(p);

@@ -30,7 +30,7 @@ TEST_CASE("a released block slides with the constant acceleration g (sin a - mu_
   }
 }
 
-TEST_CASE("with tan(alpha) < mu_s and no cohesion a particle never moves, whatever its mass") {
+TEST_CASE("with tan(alpha) < mu_s and no cohesion a particle never moves - whatever its mass") {
   for (double mass : {1e-6, 1e-4, 1.0, 1e3}) {
     engine::Params p = test::single_particle(30, 0, 0.6, 0.3);  // tan 30 = 0.577 < 0.6
     p.mass = mass;

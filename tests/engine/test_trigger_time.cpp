@@ -50,13 +50,13 @@ TEST_CASE("Eq. 18 trigger time is met within one step over slopes and cohesions"
   }
 }
 
-TEST_CASE("Eq. 18 by hand: tan 40 deg, no cohesion") {
+TEST_CASE("Eq. 18 by hand: tan 40 deg - no cohesion") {
   // T = -(1/w0) ln((tan a - mu_inf) / (mu_0 - mu_inf)) with tan 40 = 0.8390996
   const double by_hand = -std::log((0.83909963 - 0.45) / (1.15 - 0.45)) / 0.5;
   CHECK(engine::trigger_time(40, 0.01, 9.81, 0, 1.15, 0.45, 0.5) == Approx(by_hand).epsilon(1e-7));
 }
 
-TEST_CASE("never triggers when even the wet friction holds; triggers at once when the dry one fails") {
+TEST_CASE("never triggers when even the wet friction holds - triggers at once when the dry one fails") {
   SECTION("tan(alpha) below mu_inf") {
     const engine::Params p = lubricated(20, 0, 0.01);  // tan 20 = 0.36 < 0.45
     CHECK(std::isinf(engine::trigger_time(20, 0.01, 9.81, 0, 1.15, 0.45, 0.5)));

@@ -68,7 +68,7 @@ Real energy_error(Real dt) {
 
 }  // namespace
 
-TEST_CASE("frictionless gravity-free gas conserves energy; Verlet error falls ~4x when dt halves") {
+TEST_CASE("frictionless gravity-free gas conserves energy - Verlet error falls ~4x when dt halves") {
   const Real coarse = energy_error(0.004);
   const Real fine = energy_error(0.002);
   const Real e0 = total_energy(make_gas(0.002));

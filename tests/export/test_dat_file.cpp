@@ -20,7 +20,7 @@ TEST_CASE("numbers are written so that they read back exactly", "[export][dat]")
   CHECK(format_number(-INFINITY) == "-Inf");
 }
 
-TEST_CASE("a DatFile has '#' headers, whitespace columns and two blank lines between blocks",
+TEST_CASE("a DatFile has '#' headers - whitespace columns and two blank lines between blocks",
           "[export][dat]") {
   DatFile d;
   d.header("scenario: s\nseed: 3");

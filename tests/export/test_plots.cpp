@@ -299,7 +299,7 @@ TEST_CASE("with gnuplot installed every script renders a PNG of the right size",
   CHECK(svg.find("width=\"960\"") != std::string::npos);
 }
 
-TEST_CASE("a gnuplot that fails is a note, never a crash", "[export][gnuplot]") {
+TEST_CASE("a gnuplot that fails is a note - never a crash", "[export][gnuplot]") {
   const auto dir = test::scratch_dir("gnuplot-fails");
   test::write_run_folder(dir / "run");
   const auto run = exporter::read_run_folder(dir / "run");

@@ -49,7 +49,7 @@ TEST_CASE("a hand-made run folder reads back field by field", "[export][reader]"
   CHECK(run.triggers[1].particle == 1);
 }
 
-TEST_CASE("missing files are notes, not errors; no known file at all is an error",
+TEST_CASE("missing files are notes - not errors - no known file at all is an error",
           "[export][reader]") {
   const auto dir = test::scratch_dir("reader-partial");
   write_text(dir / "particles.csv", "id,x0,y0,x,y,vx,vy,mass,water,status\n0,0.5,0.5,1,1,0,0,1e-4,0,resting\n");
@@ -108,7 +108,7 @@ TEST_CASE("a malformed row names the file and the line", "[export][reader]") {
   }
 }
 
-TEST_CASE("CSV details: CRLF, blank lines, extra columns, nan, leading plus", "[export][reader]") {
+TEST_CASE("CSV details: CRLF - blank lines - extra columns - nan - leading plus", "[export][reader]") {
   const auto t = exporter::CsvTable::parse("a,b,extra\r\n1,+2.5,x\r\n\r\n-3, nan ,y\r\n", "t.csv");
   REQUIRE(t.rows() == 2);
   CHECK(t.real(0, t.column("b")) == 2.5);

@@ -7,7 +7,7 @@
 using rainslide::script::Scenario;
 using namespace rainslide::script::testing;
 
-TEST_CASE("scenario{} names the run, picks a preset, a horizon and a seed") {
+TEST_CASE("scenario{} names the run - picks a preset - a horizon and a seed") {
   auto s = Scenario::load_string(
       R"(scenario { name = "demo", preset = "sim3", horizon = 123, seed = 99 })",
       "scenarios/x.lua", test_options());
@@ -69,7 +69,7 @@ at(0.02, function() set { static_friction_dry = 0.6, static_friction_wet = 0.5,
   CHECK(run.sim->params().dynamic_friction_wet == 0.3);
 }
 
-TEST_CASE("rain() sets the intensity; at the top level it is the initial value") {
+TEST_CASE("rain() sets the intensity - at the top level it is the initial value") {
   Run run(std::string(kSmall) + "rain(0.5)\nat(0.03, function() rain(0) end)");
   CHECK(run.sim->params().rain_intensity == 0.5);
   run.steps(2);
@@ -109,13 +109,13 @@ TEST_CASE("every() runs at each multiple of the interval") {
   CHECK(run.messages == std::vector<std::string>{"3", "6", "9"});
 }
 
-TEST_CASE("when() runs its action once, the first time the condition holds") {
+TEST_CASE("when() runs its action once - the first time the condition holds") {
   Run run(std::string(kSmall) + R"(when(function() return clock.step >= 4 end, function() say("now %d", clock.step) end))");
   run.steps(10);
   CHECK(run.messages == std::vector<std::string>{"now 4"});
 }
 
-TEST_CASE("on_step() runs after every step; on_start() before the first") {
+TEST_CASE("on_step() runs after every step - on_start() before the first") {
   Run run(std::string(kSmall) + R"(
 on_start(function() say("start %d", clock.step) end)
 on_step(function() say("step %d", clock.step) end))");
@@ -141,7 +141,7 @@ on_event("end", function(ev) say("end %d %s %d", ev.id, tostring(ev.ongoing), ev
   }
 }
 
-TEST_CASE("a lesson waits on the clock, on conditions and for steps") {
+TEST_CASE("a lesson waits on the clock - on conditions and for steps") {
   Run run(std::string(kSmall) + R"(
 lesson(function()
   say("begin %d", clock.step)
@@ -195,7 +195,7 @@ end))");
   CHECK(std::stod(run.line("clock.dt")) == run.sim->params().dt);
 }
 
-TEST_CASE("particle(id) gives position, velocity, masses, status and factor of safety") {
+TEST_CASE("particle(id) gives position - velocity - masses - status and factor of safety") {
   Run run{std::string(kSmall)};
   run.steps(2);
   const int id = 5;
@@ -211,7 +211,7 @@ TEST_CASE("particle(id) gives position, velocity, masses, status and factor of s
   CHECK(run.line("particle(5).id") == "5");
 }
 
-TEST_CASE("events() lists the catalog; last_event() the newest; triggers() every trigger") {
+TEST_CASE("events() lists the catalog - last_event() the newest - triggers() every trigger") {
   Run run(R"(set { grid_nx = 2, grid_ny = 2, cohesion = 0, cohesion_noise = 0, slope_angle = 60 })");
   CHECK(run.line("#events()") == "0");
   CHECK(run.line("last_event()") == "nil");
@@ -224,7 +224,7 @@ TEST_CASE("events() lists the catalog; last_event() the newest; triggers() every
   CHECK(run.line("#triggers()") == std::to_string(run.sim->triggers().size()));
 }
 
-TEST_CASE("paint() sets a surface field from a function of (x, y, old value)") {
+TEST_CASE("paint() sets a surface field from a function of (x - y - old value)") {
   Run run(R"(
 set { grid_nx = 2, grid_ny = 2, slope_length = 4, slope_width = 3 }
 paint("cohesion", function(x, y) return x + 10 * y end)
@@ -239,7 +239,7 @@ paint("cohesion", function(x, y) return x + 10 * y end)
   CHECK(run.sim->surface().friction_factor(1, 1) == before * 2);
 }
 
-TEST_CASE("say, print, pause, stop and export reach the app") {
+TEST_CASE("say - print - pause - stop and export reach the app") {
   Run run(std::string(kSmall) + R"(
 at(0.01, function()
   say("plain")
@@ -296,7 +296,7 @@ say(tostring(require("storms") == storms))
   CHECK(s != nullptr);
 }
 
-TEST_CASE("math.random is seeded from the scenario seed, with the engine's generator") {
+TEST_CASE("math.random is seeded from the scenario seed - with the engine's generator") {
   auto draw = [](std::uint64_t seed) {
     auto options = test_options();
     options.seed = seed;

@@ -24,7 +24,7 @@ std::string top_level_error(const std::string& code, ScenarioOptions options = t
 
 }  // namespace
 
-TEST_CASE("no io, os, debug, package, dofile, loadfile or string.dump") {
+TEST_CASE("no io - os - debug - package - dofile - loadfile or string.dump") {
   for (const char* name : {"io", "os", "debug", "package", "dofile", "loadfile", "warn"}) {
     INFO(name);
     CHECK(top_level_error(std::string("assert(") + name + " == nil)").empty());
@@ -46,7 +46,7 @@ TEST_CASE("require finds only Lua modules in the two folders") {
         "scenarios/x.lua:1: attempt to index a nil value (global 'package')");
 }
 
-TEST_CASE("a module that requires itself is reported, not a stack overflow") {
+TEST_CASE("a module that requires itself is reported - not a stack overflow") {
   const auto dir = std::filesystem::temp_directory_path() / "rainslide_script_test_modules";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "loop.lua") << "return require 'loop'\n";
@@ -101,7 +101,7 @@ TEST_CASE("collectgarbage only counts") {
   }
 }
 
-TEST_CASE("an endless loop ends with the instruction budget, at its line") {
+TEST_CASE("an endless loop ends with the instruction budget - at its line") {
   const auto start = std::chrono::steady_clock::now();
   const ScriptError e = load_error("local n = 0\nwhile true do\n  n = n + 1\nend\n");
   CHECK(e.file() == "scenarios/x.lua");

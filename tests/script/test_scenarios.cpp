@@ -54,7 +54,7 @@ bool starts_with_comment(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("every shipped scenario loads, names itself and opens with what it shows") {
+TEST_CASE("every shipped scenario loads - names itself and opens with what it shows") {
   for (const char* name : {"sim1", "sim1b", "sim2", "sim3", "trigger_vs_slope", "weak_band",
                            "storm_pulses", "tilt_table"}) {
     INFO(name);

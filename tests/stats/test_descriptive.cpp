@@ -13,7 +13,7 @@
 
 namespace st = rainslide::stats;
 
-TEST_CASE("mean, variance and quantiles of small samples", "[descriptive]") {
+TEST_CASE("mean - variance and quantiles of small samples", "[descriptive]") {
   const std::vector<double> x{4.0, 1.0, 3.0, 2.0};
   CHECK(st::mean(x) == Approx(2.5));
   // squared deviations 2.25 + 0.25 + 0.25 + 2.25 = 5, over n - 1 = 3
@@ -39,7 +39,7 @@ TEST_CASE("descriptive statistics refuse bad input", "[descriptive]") {
                   std::invalid_argument);
 }
 
-TEST_CASE("KS distance against a uniform CDF, with and without ties", "[descriptive]") {
+TEST_CASE("KS distance against a uniform CDF - with and without ties", "[descriptive]") {
   const auto uniform = [](double u) { return std::clamp(u, 0.0, 1.0); };
   // {0.25, 0.5, 0.75}: the largest gaps are 0.25 at both ends (hand-worked).
   CHECK(st::ks_distance(std::vector<double>{0.75, 0.25, 0.5}, uniform) == Approx(0.25));

@@ -14,7 +14,7 @@
 namespace st = rainslide::stats;
 namespace sample = rainslide::stats::testing;
 
-TEST_CASE("intervals between sorted triggers, zero intervals reported", "[events]") {
+TEST_CASE("intervals between sorted triggers - zero intervals reported", "[events]") {
   // sorted {1, 3, 3, 5, 10} -> {2, 0, 2, 5}
   const st::InterEventIntervals r = st::inter_event_intervals(std::vector<double>{5, 1, 3, 3, 10});
   CHECK(r.intervals == std::vector<double>{2, 0, 2, 5});
@@ -98,7 +98,7 @@ TEST_CASE("Omori-Utsu expected count in closed form", "[events][omori]") {
         Approx(2.0).epsilon(1e-7));
 }
 
-TEST_CASE("Omori-Utsu MLE recovers p, c and K from a synthetic aftershock sequence",
+TEST_CASE("Omori-Utsu MLE recovers p - c and K from a synthetic aftershock sequence",
           "[events][omori]") {
   // Cumulative rate Lambda(t) = K ((t + c)^q - c^q) / q, q = 1 - p; given N events in (0, T]
   // their times are i.i.d. with CDF Lambda(t) / Lambda(T), inverted below.

@@ -107,7 +107,7 @@ TEST_CASE("x_min selection finds a planted cut-off", "[fit_power_law]") {
   CHECK(x_mins[4] < 6.0);
 }
 
-TEST_CASE("bootstrap p-value: large for a power law, tiny for an exponential",
+TEST_CASE("bootstrap p-value: large for a power law - tiny for an exponential",
           "[fit_power_law][bootstrap]") {
   st::BootstrapParams boot;
   boot.n_bootstrap = 100;

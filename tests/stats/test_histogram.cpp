@@ -11,7 +11,7 @@
 namespace st = rainslide::stats;
 using Counts = std::vector<std::size_t>;
 
-TEST_CASE("linear bins: {0.5,1.5,1.6,2.5} on [0,3) in 3 bins", "[histogram]") {
+TEST_CASE("linear bins: {0.5 1.5 1.6 2.5} on (0 3) in 3 bins", "[histogram]") {
   const std::vector<double> x{0.5, 1.5, 1.6, 2.5};
   const st::Histogram h = st::linear_histogram(x, 0.0, 3.0, 3);
   CHECK(h.edges == std::vector<double>{0.0, 1.0, 2.0, 3.0});
@@ -25,7 +25,7 @@ TEST_CASE("linear bins: {0.5,1.5,1.6,2.5} on [0,3) in 3 bins", "[histogram]") {
   CHECK(h.n_total == 4);
 }
 
-TEST_CASE("values outside the range are counted, edges are half-open", "[histogram]") {
+TEST_CASE("values outside the range are counted - edges are half-open", "[histogram]") {
   // -1 < 0: underflow. 0 -> bin 0, 1.0 (an edge) -> bin 1, 2.999 -> bin 2.
   // 3 (the upper edge, not included) and 4: overflow.
   const std::vector<double> x{-1.0, 0.0, 1.0, 2.999, 3.0, 4.0};

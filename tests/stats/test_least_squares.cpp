@@ -45,7 +45,7 @@ TEST_CASE("the least-squares line refuses what it cannot fit", "[least_squares]"
                   std::invalid_argument);
 }
 
-TEST_CASE("Nelder-Mead finds the Rosenbrock minimum at (1, 1)", "[optimize]") {
+TEST_CASE("Nelder-Mead finds the Rosenbrock minimum at (1 - 1)", "[optimize]") {
   const st::Objective rosenbrock = [](const Eigen::VectorXd& v) {
     return 100.0 * std::pow(v(1) - v(0) * v(0), 2) + std::pow(1.0 - v(0), 2);
   };

@@ -16,7 +16,7 @@ TEST_CASE("SplitMix64 matches the published outputs for seed 0", "[rng]") {
   CHECK(Rng::split_mix64(s) == 0x06c45d188009454fULL);
 }
 
-TEST_CASE("xoshiro256** from state {1,2,3,4} gives the hand-computed first outputs", "[rng]") {
+TEST_CASE("xoshiro256** from state {1 2 3 4} gives the hand-computed first outputs", "[rng]") {
   // Worked by hand: out = rotl(s1 * 5, 7) * 9.
   // 1st: s1 = 2 -> rotl(10, 7) = 1280 -> 11520.
   // update -> s = {7, 0, 262146, 6 << 45}; 2nd: s1 = 0 -> 0.

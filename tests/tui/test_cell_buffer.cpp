@@ -26,7 +26,7 @@ TEST_CASE("writes outside the buffer are clipped", "[cell_buffer]") {
   CHECK(b.at(3, 1).style == Style{Role::kBad, kBold});
 }
 
-TEST_CASE("text is clipped to the width and counts cells, not bytes", "[cell_buffer]") {
+TEST_CASE("text is clipped to the width and counts cells - not bytes", "[cell_buffer]") {
   CellBuffer b(6, 1);
   CHECK(b.text(1, 0, "h\xC3\xA9llo world", {}) == 5);  // room for 5 cells from column 1
   CHECK(b.row_text(0) == " h\xC3\xA9llo");

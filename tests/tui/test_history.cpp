@@ -5,7 +5,7 @@
 
 using namespace rainslide::tui;
 
-TEST_CASE("buckets merge pairwise when full, keeping maxima", "[history]") {
+TEST_CASE("buckets merge pairwise when full - keeping maxima", "[history]") {
   History h(4);
   for (int k = 1; k <= 4; ++k) h.push(0.01 * k, k, 10 * k);
   // Full at 4: merged into (1,2) -> 2 and (3,4) -> 4, stride 2.

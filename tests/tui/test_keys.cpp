@@ -56,7 +56,7 @@ TEST_CASE("htop / btop / media-player conventions", "[keys]") {
   CHECK_FALSE(action_for('x').has_value());
 }
 
-TEST_CASE("help lines: one per action, keys merged", "[keys]") {
+TEST_CASE("help lines: one per action - keys merged", "[keys]") {
   const auto lines = help_lines();
   CHECK(lines.size() == static_cast<std::size_t>(Action::kCommandLine) + 1);
   bool help_merged = false;

@@ -61,7 +61,7 @@ TEST_CASE("particles land in the cells the transform predicts", "[map]") {
   CHECK(non_blank(b, kArea) == 3);
 }
 
-TEST_CASE("a cell with any moving particle shows motion; counts add up", "[map]") {
+TEST_CASE("a cell with any moving particle shows motion - counts add up", "[map]") {
   Snapshot s = slope();
   add(s, 10.1, 10.1);
   add(s, 10.2, 10.2, ParticleStatus::kMoving, 0, 1);
@@ -114,7 +114,7 @@ TEST_CASE("density of an undisturbed lattice reads 'as built' everywhere inside"
   CHECK(b.at(kArea.x + 50, kArea.y + 8).glyph == unicode_glyphs().ramp[2]);
 }
 
-TEST_CASE("surface field views follow the field, dim where bare", "[map]") {
+TEST_CASE("surface field views follow the field - dim where bare", "[map]") {
   Snapshot s = slope();
   s.surface_cell = 1;
   s.surface_nx = 100;

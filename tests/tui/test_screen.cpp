@@ -78,7 +78,7 @@ TEST_CASE("status lines carry the run's numbers", "[screen]") {
   CHECK(lines.size() == 11);
 }
 
-TEST_CASE("a 100 x 30 frame has map, status, legend, chart, log and key hints", "[screen]") {
+TEST_CASE("a 100 x 30 frame has map - status - legend - chart - log and key hints", "[screen]") {
   const Snapshot s = small_run();
   UiState ui;
   History h;
@@ -129,7 +129,7 @@ TEST_CASE("following shows the particle's state in the map border", "[screen]") 
   CHECK(b.contains("followed particle"));
 }
 
-TEST_CASE("too small: says the size and what it needs, centred", "[screen]") {
+TEST_CASE("too small: says the size and what it needs - centred", "[screen]") {
   CellBuffer b(30, 8);
   const Layout l = draw_screen(b, small_run(), UiState{}, History{}, unicode_glyphs());
   CHECK(l.too_small);
@@ -155,7 +155,7 @@ TEST_CASE("with the ASCII glyph set nothing outside ASCII reaches the screen", "
   }
 }
 
-TEST_CASE("colour tiers: NO_COLOR wins, then what the terminal offers", "[screen]") {
+TEST_CASE("colour tiers: NO_COLOR wins - then what the terminal offers", "[screen]") {
   CHECK(choose_tier(true, 256, nullptr) == ColourTier::k256);
   CHECK(choose_tier(true, 8, nullptr) == ColourTier::k8);
   CHECK(choose_tier(true, 256, "1") == ColourTier::kNone);
@@ -173,7 +173,7 @@ TEST_CASE("colour tiers: NO_COLOR wins, then what the terminal offers", "[screen
   CHECK(role_colours(Role::kRamp4).mono_attrs != kNone);
 }
 
-TEST_CASE("log lines wrap at word boundaries, newest at the bottom", "[screen]") {
+TEST_CASE("log lines wrap at word boundaries - newest at the bottom", "[screen]") {
   const auto rows = wrap_text("the slope failed at 46 degrees (tan = 1.04)", 20, 4);
   REQUIRE(rows.size() == 3);
   CHECK(rows[0] == "the slope failed at");

@@ -38,7 +38,7 @@ void type(UiState& ui, std::string_view text, const Snapshot& s, const Layout& l
 
 }  // namespace
 
-TEST_CASE("pause, step and speed", "[ui]") {
+TEST_CASE("pause - step and speed", "[ui]") {
   const Snapshot s = lattice();
   const Layout l = compute_layout(100, 30);
   UiState ui;
@@ -103,7 +103,7 @@ TEST_CASE("on the too-small screen only q does something", "[ui]") {
   CHECK(press(ui, 'q', s, small).request == Request::kQuit);
 }
 
-TEST_CASE("help opens with ?, closes with Esc or any key, q still quits", "[ui]") {
+TEST_CASE("help opens with ? - closes with Esc or any key - q still quits", "[ui]") {
   const Snapshot s = lattice();
   const Layout l = compute_layout(100, 30);
   UiState ui;
@@ -133,7 +133,7 @@ TEST_CASE("views cycle with v / Tab and back with V", "[ui]") {
   CHECK(ui.view == View::kDensity);
 }
 
-TEST_CASE("follow: f prefers a moving particle, a click picks one", "[ui]") {
+TEST_CASE("follow: f prefers a moving particle - a click picks one", "[ui]") {
   Snapshot s = lattice();
   s.status[37] = ParticleStatus::kMoving;
   s.vx[37] = 1;
