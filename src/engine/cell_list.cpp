@@ -158,8 +158,8 @@ bool CellList::list_valid(const Particles& particles, const Domain& domain, Real
     const int i = order_[k];
     if (particles.status[i] == ParticleStatus::kLeft) return false;
     Real dx = particles.x[i] - x_built_[k], dy = particles.y[i] - y_built_[k];
-    if (domain.periodic_x) dx -= domain.length * std::nearbyint(dx / domain.length);
-    if (domain.periodic_y) dy -= domain.width * std::nearbyint(dy / domain.width);
+    if (domain.periodic_x) dx = std::min(std::abs(dx), domain.length - std::abs(dx));
+    if (domain.periodic_y) dy = std::min(std::abs(dy), domain.width - std::abs(dy));
     if (dx * dx + dy * dy > limit2) return false;
   }
   return true;

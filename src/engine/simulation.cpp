@@ -442,9 +442,24 @@ void Simulation::kick(Real half_step) {
 void Simulation::drift(Real step) {
   bool someone_left = false;
   if (bulk_motion()) grid_stale_ = true;
-  for (int i : movers_) {
-    particles_.x[i] += particles_.vx[i] * step;
-    particles_.y[i] += particles_.vy[i] * step;
+  Real* x = particles_.x.data();
+  Real* y = particles_.y.data();
+  const Real* vx = particles_.vx.data();
+  const Real* vy = particles_.vy.data();
+  const Real length = params_.slope_length, width = params_.slope_width;
+  const Real inv_cell = 1 / surface_.cell;
+  const bool toe = params_.toe >= 0;
+  for (const int i : movers_) {
+    const Real nx = x[i] + vx[i] * step, ny = y[i] + vy[i] * step;
+    x[i] = nx;
+    y[i] = ny;
+    // The common case stays here: inside the domain, on the same surface cell, same side of
+    // the toe, and (while the linked cells are kept) in the same cell of those.
+    const bool inside = nx >= 0 && nx < length && ny >= 0 && ny < width;
+    const bool same_surface = std::floor(nx * inv_cell) == std::floor(local_x_[i] * inv_cell) &&
+                              std::floor(ny * inv_cell) == std::floor(local_y_[i] * inv_cell) &&
+                              (!toe || (nx > params_.toe) == (local_x_[i] > params_.toe));
+    if (inside && same_surface && grid_stale_) continue;
     apply_boundaries(i);
     someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
   }
