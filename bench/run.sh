@@ -14,3 +14,14 @@ run_case sliding 2500 4000
 run_case sliding 250000 40
 run_case sim1 2500 300000
 run_case sim1 250000 3000
+# The headless app end to end: Sim 1 to t = 3000 on the rain clock, outputs included.
+app=${bench%/bench/bench}/src/app/rainslide
+if [ -x "$app" ]; then
+  out=$(mktemp -d)
+  for _ in $(seq "$repeats"); do
+    start=$(date +%s.%N)
+    "$app" run sim1 --until 3000 --quiet --out "$out/sim1" </dev/null
+    awk -v a="$(date +%s.%N)" -v b="$start" "BEGIN { print a - b }"
+  done | sort -g | awk -v r="$repeats" 'NR == int((r + 1) / 2) { print "app_sim1_t3000_seconds " $1 }'
+  rm -rf "$out"
+fi

@@ -16,9 +16,10 @@ struct Kernel12_6 {
     return four_eps * (s6 * s6 - s6) - shift;
   }
   Real force_over_r(Real r2) const {
-    const Real s2 = sigma2 / r2;
+    const Real inverse_r2 = 1 / r2;
+    const Real s2 = sigma2 * inverse_r2;
     const Real s6 = s2 * s2 * s2;
-    return twenty_four_eps * (2 * s6 * s6 - s6) / r2;
+    return twenty_four_eps * (2 * s6 * s6 - s6) * inverse_r2;
   }
 };
 
@@ -110,39 +111,40 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
 void CellList::make_pairs(const Domain& domain, Real reach) {
   constexpr int kShell[4][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}};
   const Real reach2 = reach * reach;
-  pair_a_.clear();
+  const int n = static_cast<int>(order_.size());
+  // Per particle a (gathered index) its partners b, as offsets pair_start_[a] .. [a + 1].
+  pair_start_.assign(static_cast<std::size_t>(n) + 1, 0);
   pair_b_.clear();
-  auto consider = [&](int a, int b, Real shift_x, Real shift_y) {
-    const Real dx = px_[b] + shift_x - px_[a];
-    const Real dy = py_[b] + shift_y - py_[a];
-    if (dx * dx + dy * dy >= reach2) return;
-    pair_a_.push_back(a);
-    pair_b_.push_back(b);
-  };
   for (int cx = 0; cx < ncx_; ++cx) {
     for (int cy = 0; cy < ncy_; ++cy) {
       const int c = cx * ncy_ + cy;
       const int begin = cell_start_[c], end = cell_start_[c + 1];
-      if (begin == end) continue;
-      for (int a = begin; a < end; ++a)
-        for (int b = a + 1; b < end; ++b) consider(a, b, 0, 0);
-      for (const auto& offset : kShell) {
-        int nx = cx + offset[0], ny = cy + offset[1];
-        Real shift_x = 0, shift_y = 0;
-        if (nx >= ncx_) {
-          if (!domain.periodic_x) continue;
-          nx -= ncx_;
-          shift_x = domain.length;
+      for (int a = begin; a < end; ++a) {
+        const Real xa = px_[a], ya = py_[a];
+        for (int b = a + 1; b < end; ++b) {
+          const Real dx = px_[b] - xa, dy = py_[b] - ya;
+          if (dx * dx + dy * dy < reach2) pair_b_.push_back(b);
         }
-        if (ny < 0 || ny >= ncy_) {
-          if (!domain.periodic_y) continue;
-          shift_y = ny < 0 ? -domain.width : domain.width;
-          ny = ny < 0 ? ny + ncy_ : ny - ncy_;
+        for (const auto& offset : kShell) {
+          int nx = cx + offset[0], ny = cy + offset[1];
+          Real shift_x = 0, shift_y = 0;
+          if (nx >= ncx_) {
+            if (!domain.periodic_x) continue;
+            nx -= ncx_;
+            shift_x = domain.length;
+          }
+          if (ny < 0 || ny >= ncy_) {
+            if (!domain.periodic_y) continue;
+            shift_y = ny < 0 ? -domain.width : domain.width;
+            ny = ny < 0 ? ny + ncy_ : ny - ncy_;
+          }
+          const int d = nx * ncy_ + ny;
+          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
+            const Real dx = px_[b] + shift_x - xa, dy = py_[b] + shift_y - ya;
+            if (dx * dx + dy * dy < reach2) pair_b_.push_back(b);
+          }
         }
-        const int d = nx * ncy_ + ny;
-        const int nbegin = cell_start_[d], nend = cell_start_[d + 1];
-        for (int a = begin; a < end; ++a)
-          for (int b = nbegin; b < nend; ++b) consider(a, b, shift_x, shift_y);
+        pair_start_[a + 1] = static_cast<int>(pair_b_.size());
       }
     }
   }
@@ -170,29 +172,35 @@ Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_e
   const Real rc2 = kernel.rc2;
   const Real length = domain.length, width = domain.width;
   const Real half_length = length / 2, half_width = width / 2;
-  const int* pa = pair_a_.data();
-  const int* pb = pair_b_.data();
+  const int* start = pair_start_.data();
+  const int* partner = pair_b_.data();
   const Real* px = px_.data();
   const Real* py = py_.data();
   Real* fx = fx_.data();
   Real* fy = fy_.data();
   Real energy = 0;
-  const std::size_t n = pair_a_.size();
-  for (std::size_t p = 0; p < n; ++p) {
-    const int a = pa[p], b = pb[p];
-    Real dx = px[b] - px[a];
-    Real dy = py[b] - py[a];
-    // Minimum image by comparison: the box is at least three reaches wide.
-    if constexpr (kPeriodicX) dx = dx > half_length ? dx - length : dx < -half_length ? dx + length : dx;
-    if constexpr (kPeriodicY) dy = dy > half_width ? dy - width : dy < -half_width ? dy + width : dy;
-    const Real r2 = dx * dx + dy * dy;
-    if (r2 >= rc2) continue;
-    const Real f = kernel.force_over_r(r2);
-    fx[a] -= f * dx;
-    fy[a] -= f * dy;
-    fx[b] += f * dx;
-    fy[b] += f * dy;
-    if (want_energy) energy += kernel.energy(r2);
+  const int n = static_cast<int>(order_.size());
+  for (int a = 0; a < n; ++a) {
+    const Real xa = px[a], ya = py[a];
+    Real fxa = 0, fya = 0;  // in registers: no store-to-load chain through fx[a]
+    for (int p = start[a]; p < start[a + 1]; ++p) {
+      const int b = partner[p];
+      Real dx = px[b] - xa;
+      Real dy = py[b] - ya;
+      // Minimum image by comparison: the box is at least three reaches wide.
+      if constexpr (kPeriodicX) dx = dx > half_length ? dx - length : dx < -half_length ? dx + length : dx;
+      if constexpr (kPeriodicY) dy = dy > half_width ? dy - width : dy < -half_width ? dy + width : dy;
+      const Real r2 = dx * dx + dy * dy;
+      if (r2 >= rc2) continue;
+      const Real f = kernel.force_over_r(r2);
+      fxa -= f * dx;
+      fya -= f * dy;
+      fx[b] += f * dx;
+      fy[b] += f * dy;
+      if (want_energy) energy += kernel.energy(r2);
+    }
+    fx[a] += fxa;
+    fy[a] += fya;
   }
   return energy;
 }

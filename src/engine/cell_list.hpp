@@ -48,7 +48,7 @@ class CellList {
   std::vector<int> order_;         // particle ids in cell order
   std::vector<Real> px_, py_, fx_, fy_;  // gathered positions and forces, in cell order
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
-  std::vector<int> pair_a_, pair_b_;     // Verlet list: gathered indices of pairs within reach
+  std::vector<int> pair_start_, pair_b_;  // Verlet list (CSR): partners b > a of each a within reach
   std::vector<Real> x_built_, y_built_;  // positions when the list was built
   Real skin_ = 0, cutoff_ = 0;
   Domain domain_;

@@ -345,7 +345,10 @@ void Simulation::step() {
   }
   // Masses and friction changed if it rained: every resting particle is checked (Eq. 2).
   water_sum_ = -1;
+  // A quiet step's triggers happen at its end, where the rain clock already is.
+  elapsed_in_step_ = anything_moving ? 0 : params_.dt;
   if (rain_acts) rain_and_check(true, true);
+  elapsed_in_step_ = 0;
   if (anything_moving) integrate(params_.dt);
   ++observables_.step;
   observables_.dynamics_time = static_cast<Real>(observables_.step) * params_.dt;
