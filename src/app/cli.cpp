@@ -41,7 +41,7 @@ void split_sets(const std::vector<std::string>& sets, RunOptions& run) {
 
 std::string version_string() { return RAINSLIDE_VERSION; }
 
-std::filesystem::path find_lua_dir(const char* argv0) {
+std::filesystem::path find_lua_dir() {
   if (const char* env = std::getenv("RAINSLIDE_LUA_DIR"); env && *env) return env;
   std::error_code ec;
   const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
@@ -49,7 +49,6 @@ std::filesystem::path find_lua_dir(const char* argv0) {
     const auto installed = exe.parent_path().parent_path() / "share" / "rainslide" / "lua";
     if (std::filesystem::is_directory(installed, ec)) return installed;
   }
-  (void)argv0;
   return std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
 }
 
@@ -72,9 +71,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   plot->add_option("dirs", request.plot_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
   plot->add_option("--label", request.plot_labels, "legend label per folder (repeatable)");
   plot->add_option("--out,-o", request.plot_out, "where to write (default DIR/plots, or ./comparison)");
-  plot->add_option("--format", request.plot_format, "png, svg or pdf")
-      ->check(CLI::IsMember({"png", "svg", "pdf"}))
-      ->capture_default_str();
+  plot->footer("Every plot is NAME.dat + NAME.gp (+ NAME.png when gnuplot is installed). For slides\n"
+               "in another format: cd OUT && gnuplot -e 'term=\"svg\"' NAME.gp (or \"pdfcairo\").");
 
   app.add_subcommand("params", "list every parameter with its unit, default and meaning");
   app.require_subcommand(0, 1);

@@ -28,17 +28,15 @@ struct CliRequest {
   std::vector<std::filesystem::path> plot_dirs;  // plot: run folders (several: comparison)
   std::vector<std::string> plot_labels;
   std::filesystem::path plot_out;              // plot: where (default DIR/plots or ./comparison)
-  std::string plot_format = "png";             // png, svg or pdf
-  bool help_printed = false;                   // --help / --version handled, exit 0
 };
 
-// Throws CLI::ParseError (through CLI11's own handling in main) or std::invalid_argument.
-// `exit_code` receives the status when parsing ends the program (help, version, usage error).
+// False when parsing ends the program (help, version, usage error): `exit_code` then holds the
+// status, and the message has been printed.
 bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_code);
 
 // Where the app's own Lua library is: $RAINSLIDE_LUA_DIR, then <exe>/../share/rainslide/lua,
 // then the source tree's lua/.
-std::filesystem::path find_lua_dir(const char* argv0);
+std::filesystem::path find_lua_dir();
 
 std::string version_string();
 

@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
   app::CliRequest request;
   int exit_code = app::kExitOk;
   if (!app::parse_command_line(argc, argv, request, exit_code)) return exit_code;
-  request.run.lua_dir = app::find_lua_dir(argv[0]);
+  request.run.lua_dir = app::find_lua_dir();
   request.run.version = app::version_string();
   if (request.run.out_dir.empty() && request.mode != app::Mode::kPlot)
     request.run.out_dir = default_out_dir(request.run.scenario);
@@ -121,7 +121,6 @@ int main(int argc, char** argv) {
     live.scenario_file = request.run.scenario;
   const app::RunOptions options = request.run;
   live.make_runner = [options] { return std::make_unique<app::Runner>(options); };
-  const int status = app::run_live(*runner, live);
-  if (status != 0) return status;
-  return runner->status() == app::RunStatus::kScriptError ? app::kExitOk : app::kExitOk;
+  // Quitting the view is a normal end, whatever the run's state (errors were shown on screen).
+  return app::run_live(*runner, live);
 }
