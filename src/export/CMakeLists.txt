@@ -11,6 +11,7 @@ add_library(rainslide_export
   plots_timeseries.cpp
   plots_distributions.cpp
   plots_positions.cpp
+  plots_aftershocks.cpp
   plots.cpp
   # --- run writer side ---
   run_writer.cpp

@@ -19,6 +19,8 @@ void energy_distribution_plot(PlotSink& sink, const Series& series);
 void trigger_intervals_plot(PlotSink& sink, const std::vector<Series>& series,
                             const std::string& name);
 void event_sizes_plot(PlotSink& sink, const Series& series);
+// Events per unit time after the largest event (the main shock), Omori-Utsu fit.
+void aftershocks_plot(PlotSink& sink, const Series& series);
 void trigger_vs_slope_plot(PlotSink& sink, const Series& series);
 
 // Positions (plots_positions.cpp).

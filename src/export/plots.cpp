@@ -20,6 +20,7 @@ PlotReport write_plots(const RunData& run, const PlotOptions& options) {
   detail::friction_plot(sink, s);
   detail::mean_velocity_plot(sink, one, "mean_velocity");
   detail::event_sizes_plot(sink, s);
+  detail::aftershocks_plot(sink, s);
   if (run.has_trigger_vs_slope) detail::trigger_vs_slope_plot(sink, s);
   return sink.finish();
 }

@@ -325,3 +325,44 @@ TEST_CASE("a gnuplot that fails is a note - never a crash", "[export][gnuplot]")
   CHECK_FALSE(slow.ok);
   CHECK(slow.error.find("did not finish") != std::string::npos);
 }
+
+TEST_CASE("aftershocks: events after the largest one with the Omori-Utsu fit", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-aftershocks");
+  test::write_run_folder(dir / "run");
+  // A main shock at t = 100 and 300 later events placed at the quantiles of an Omori-Utsu
+  // sequence with p = 1.2, c = 0.5 over (0, 1000]: N(t) proportional to c^(1-p) - (c+t)^(1-p).
+  const double p = 1.2, c = 0.5, window = 1000;
+  const double total = std::pow(c, 1 - p) - std::pow(c + window, 1 - p);
+  std::ostringstream ev;
+  ev << "id,trigger_time,start_dynamics_time,end_dynamics_time,duration,particles,left,"
+        "peak_kinetic_energy,kinetic_energy_integral,first_particle,first_x,first_y\n";
+  ev << "0,100,100,101,1,500,0,1,1,3,1,2\n";
+  for (int k = 1; k <= 300; ++k) {
+    const double u = (k - 0.5) / 300;
+    const double t = std::pow(std::pow(c, 1 - p) - u * total, 1 / (1 - p)) - c;
+    ev << k << "," << test::num(100 + t) << "," << test::num(100 + t) << "," << test::num(101 + t)
+       << ",1,2,0,1e-4,1e-5,3,1,2\n";
+  }
+  test::write_text(dir / "run" / "events.csv", ev.str());
+  auto run = exporter::read_run_folder(dir / "run");
+  REQUIRE(run.info);
+  run.info->until = 100 + window;
+  const auto report = exporter::write_plots(run, no_render(dir / "plots"));
+  const auto d = test::parse_dat(dir / "plots" / "aftershocks.dat");
+  CHECK(d.all_numeric);
+  CHECK(header_has(d, "main shock: event 0 at rain time 100 (500 particles); later events 300"));
+  const std::string text = test::read_all(dir / "plots" / "aftershocks.dat");
+  const auto at = text.find(" p=");
+  REQUIRE(at != std::string::npos);
+  const double p_hat = std::stod(text.substr(at + 3));
+  CHECK(p_hat == Approx(p).margin(0.15));
+}
+
+TEST_CASE("aftershocks: too few later events is a note - not a plot", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-aftershocks-few");
+  test::write_run_folder(dir / "run");  // its largest event is its last
+  const auto run = exporter::read_run_folder(dir / "run");
+  const auto report = exporter::write_plots(run, no_render(dir / "plots"));
+  CHECK(has_note(report, "aftershocks: skipped"));
+  CHECK_FALSE(fs::exists(dir / "plots" / "aftershocks.dat"));
+}
