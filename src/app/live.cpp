@@ -270,7 +270,8 @@ class LiveLoop {
   void export_now() {
     try {
       note(tui::LogEntry::Kind::kInfo,
-           options_.export_now ? options_.export_now(*runner_) : runner_->export_now());
+           options_.export_now ? options_.export_now(*runner_)
+                               : runner_->export_now(Runner::ExportMode::kBackground));
     } catch (const std::exception& e) {
       note(tui::LogEntry::Kind::kError, std::string("export failed: ") + e.what());
     }
@@ -300,6 +301,7 @@ class LiveLoop {
   }
 
   void draw() {
+    runner_->poll();  // a background export may have finished
     sync_log();
     tui::RunInfo info;
     info.scenario = runner_->scenario_name();

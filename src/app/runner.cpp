@@ -2,6 +2,7 @@
 #include "app/runner.hpp"
 
 #include <chrono>
+#include <memory>
 #include <sstream>
 
 #include "export/plots.hpp"
@@ -13,7 +14,7 @@
 namespace rainslide::app {
 namespace {
 
-constexpr std::size_t kLogLimit = 2000;
+constexpr std::size_t kLogLimit = 100000;  // the UI keeps an index into the log: trim rarely
 
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -87,6 +88,7 @@ Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now
 
 Runner::~Runner() {
   if (status_ == RunStatus::kRunning) finish(RunStatus::kInterrupted);
+  if (export_job_.valid()) export_job_.wait();  // the plots finish before the folder is let go
 }
 
 void Runner::log(LogLine::Kind kind, std::string text) {
@@ -141,6 +143,7 @@ void Runner::handle(const script::StepRequests& requests) {
 }
 
 bool Runner::step() {
+  poll();
   if (status_ != RunStatus::kRunning) return false;
   try {
     simulation_->step();
@@ -186,24 +189,39 @@ void Runner::run_lua(const std::string& code) {
   }
 }
 
-std::string Runner::export_now() {
+std::string Runner::export_now(ExportMode mode) {
   if (!writer_) return "export: no output folder (start with --out DIR)";
+  if (export_job_.valid()) return "export: the previous export is still running";
   try {
-    writer_->flush();
-    // The folder read back must be complete: finish() writes particles.csv and run.json, a
-    // running export writes a snapshot of them now.
+    // The folder read back must be complete: a snapshot writes particles.csv and run.json now.
     writer_->snapshot(*simulation_, status_text(status_), "", wall_seconds());
-    const exporter::RunData data = exporter::read_run_folder(writer_->dir());
+    auto data = std::make_shared<const exporter::RunData>(exporter::read_run_folder(writer_->dir()));
     exporter::PlotOptions plot_options;
     plot_options.out_dir = writer_->dir() / "plots";
-    const exporter::PlotReport report = exporter::write_plots(data, plot_options);
-    std::ostringstream m;
-    m << "plots: " << report.written.size() << " files in " << plot_options.out_dir.string();
-    for (const auto& note : report.notes) m << "\n  note: " << note;
-    return m.str();
+    auto plot = [data, plot_options]() -> std::string {
+      try {
+        const exporter::PlotReport report = exporter::write_plots(*data, plot_options);
+        std::ostringstream m;
+        m << "plots: " << report.written.size() << " files in " << plot_options.out_dir.string();
+        for (const auto& note : report.notes) m << "\n  note: " << note;
+        return m.str();
+      } catch (const std::exception& error) {
+        return std::string("export failed: ") + error.what();
+      }
+    };
+    if (mode == ExportMode::kWait) return plot();
+    export_job_ = std::async(std::launch::async, plot);
+    return "exporting: data flushed in " + writer_->dir().string() + ", plots on their way to " +
+           plot_options.out_dir.string();
   } catch (const std::exception& error) {
     return std::string("export failed: ") + error.what();
   }
+}
+
+void Runner::poll() {
+  if (!export_job_.valid()) return;
+  if (export_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+  log(LogLine::Kind::kInfo, export_job_.get());
 }
 
 void Runner::finish(RunStatus status) {

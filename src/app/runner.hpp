@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,7 +68,12 @@ class Runner {
   void finish(RunStatus status);  // flush everything, write run.json; idempotent
   // Flushes the run folder and writes the plots into DIR/plots; returns a line for the viewer
   // saying where they went (or why not: no output folder, gnuplot missing ...). Never throws.
-  std::string export_now();
+  // kBackground returns at once after the folder is read back: fits and gnuplot run on another
+  // thread (they take seconds on a long run) and the outcome arrives in log() through poll().
+  enum class ExportMode { kWait, kBackground };
+  std::string export_now(ExportMode mode = ExportMode::kWait);
+  // Collects a finished background export into the log; cheap, call it every frame.
+  void poll();
 
   [[nodiscard]] const engine::Simulation& simulation() const { return *simulation_; }
   [[nodiscard]] const RunOptions& options() const { return options_; }
@@ -97,6 +103,7 @@ class Runner {
   std::size_t events_noted_ = 0;    // events already announced in the log
   bool event_start_noted_ = false;
   std::int64_t start_ns_ = 0;
+  std::future<std::string> export_job_;  // a background export, if one is running
 };
 
 }  // namespace rainslide::app
