@@ -12,4 +12,4 @@ add_library(rainslide_stats
   fit_power_law.cpp
   event_statistics.cpp)
 target_include_directories(rainslide_stats PUBLIC "${PROJECT_SOURCE_DIR}/src")
-target_link_libraries(rainslide_stats PUBLIC Eigen3::Eigen)
+target_link_libraries(rainslide_stats PUBLIC rainslide_engine Eigen3::Eigen)
