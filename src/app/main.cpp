@@ -20,7 +20,7 @@ namespace exporter = rainslide::exporter;
 namespace {
 
 // The non-interactive bare command runs this far, so it stays quick.
-constexpr double kSummaryHorizon = 1000;
+constexpr double kSummaryHorizon = 1500;  // past the first avalanches of Sim 1 (t ~ 1060)
 
 std::filesystem::path default_out_dir(const std::string& scenario) {
   return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
