@@ -150,7 +150,9 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   }
 }
 
-bool CellList::list_valid(const Particles& particles, const Domain& domain, Real cutoff) const {
+// Gathers the positions in list order and says whether the list still holds: same set of
+// particles, same geometry, nobody moved more than half a skin since it was built.
+bool CellList::gather_if_valid(const Particles& particles, const Domain& domain, Real cutoff) {
   if (order_.empty() || cutoff != cutoff_ || domain.length != domain_.length ||
       domain.width != domain_.width || domain.periodic_x != domain_.periodic_x ||
       domain.periodic_y != domain_.periodic_y)
@@ -159,7 +161,10 @@ bool CellList::list_valid(const Particles& particles, const Domain& domain, Real
   for (std::size_t k = 0; k < order_.size(); ++k) {
     const int i = order_[k];
     if (particles.status[i] == ParticleStatus::kLeft) return false;
-    Real dx = particles.x[i] - x_built_[k], dy = particles.y[i] - y_built_[k];
+    const Real x = particles.x[i], y = particles.y[i];
+    px_[k] = x;
+    py_[k] = y;
+    Real dx = x - x_built_[k], dy = y - y_built_[k];
     if (domain.periodic_x) dx = std::min(std::abs(dx), domain.length - std::abs(dx));
     if (domain.periodic_y) dy = std::min(std::abs(dy), domain.width - std::abs(dy));
     if (dx * dx + dy * dy > limit2) return false;
@@ -191,13 +196,15 @@ Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_e
       if constexpr (kPeriodicX) dx = dx > half_length ? dx - length : dx < -half_length ? dx + length : dx;
       if constexpr (kPeriodicY) dy = dy > half_width ? dy - width : dy < -half_width ? dy + width : dy;
       const Real r2 = dx * dx + dy * dy;
-      if (r2 >= rc2) continue;
-      const Real f = kernel.force_over_r(r2);
+      // Masked, not branched: about 40 % of list pairs lie in the skin, unpredictably. Pairs in
+      // the skin are at r >= cutoff > 0, so evaluating the kernel there is harmless.
+      const Real inside = r2 < rc2 ? 1.0 : 0.0;
+      const Real f = kernel.force_over_r(r2) * inside;
       fxa -= f * dx;
       fya -= f * dy;
       fx[b] += f * dx;
       fy[b] += f * dy;
-      if (want_energy) energy += kernel.energy(r2);
+      if (want_energy) energy += kernel.energy(r2) * inside;
     }
     fx[a] += fxa;
     fy[a] += fya;
@@ -207,7 +214,7 @@ Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_e
 
 Real CellList::compute_forces(Particles& particles, const PairPotential& potential,
                               const Domain& domain, bool want_energy) {
-  if (!list_valid(particles, domain, potential.cutoff)) {
+  if (!gather_if_valid(particles, domain, potential.cutoff)) {
     // The skin must leave three cells per periodic direction for the half shell.
     skin_ = 0.3 * potential.cutoff;
     const Real reach = potential.cutoff + skin_;
@@ -220,11 +227,6 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     y_built_ = py_;
     cutoff_ = potential.cutoff;
     domain_ = domain;
-  } else {
-    for (std::size_t k = 0; k < order_.size(); ++k) {
-      px_[k] = particles.x[order_[k]];
-      py_[k] = particles.y[order_[k]];
-    }
   }
   std::fill(fx_.begin(), fx_.end(), 0);
   std::fill(fy_.begin(), fy_.end(), 0);
@@ -234,8 +236,10 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     if (domain.periodic_y) return pair_loop<false, true>(k, domain, want_energy);
     return pair_loop<false, false>(k, domain, want_energy);
   });
-  particles.fx.setZero();
-  particles.fy.setZero();
+  if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
+    particles.fx.setZero();
+    particles.fy.setZero();
+  }
   for (std::size_t k = 0; k < order_.size(); ++k) {
     particles.fx[order_[k]] = fx_[k];
     particles.fy[order_[k]] = fy_[k];

@@ -38,7 +38,7 @@ class CellList {
  private:
   void build(const Particles& particles, const Domain& domain, Real reach);
   void make_pairs(const Domain& domain, Real reach);
-  [[nodiscard]] bool list_valid(const Particles& particles, const Domain& domain, Real cutoff) const;
+  bool gather_if_valid(const Particles& particles, const Domain& domain, Real cutoff);
   template <bool kPeriodicX, bool kPeriodicY, class Kernel>
   Real pair_loop(const Kernel& kernel, const Domain& domain, bool want_energy);
 

@@ -62,8 +62,7 @@ void Simulation::initialise() {
   const int n = particles_.size();
   for (RealArray* a : {&factor_, &cohesion_, &g_sin_, &g_cos_, &rest_fx_, &rest_fy_})
     a->setZero(n);
-  local_x_.setZero(n);
-  local_y_.setZero(n);
+  for (RealArray* a : {&box_x_lo_, &box_x_hi_, &box_y_lo_, &box_y_hi_}) a->setZero(n);
   perturbed_flag_.assign(static_cast<std::size_t>(n), 0);
   movers_.clear();
   left_count_ = 0;
@@ -72,6 +71,9 @@ void Simulation::initialise() {
     if (particles_.status[i] == ParticleStatus::kMoving) movers_.push_back(i);
     if (particles_.status[i] == ParticleStatus::kLeft) ++left_count_;
   }
+  total_water_ = 0;
+  for (int i = 0; i < n; ++i)
+    if (particles_.status[i] != ParticleStatus::kLeft) total_water_ += particles_.water[i];
   rebuild_forces();
   finish_step();
 }
@@ -91,25 +93,34 @@ void Simulation::derive() {
 }
 
 // What the surface and the slope give under particle i: beyond the toe the ground is flat.
+// Also records the box around i within which all of that stays the same (its surface cell,
+// cut at the toe), so a move inside it needs no look-up.
 void Simulation::refresh_local(int i) {
-  local_x_[i] = particles_.x[i];
-  local_y_[i] = particles_.y[i];
-  const int cx = surface_.cell_x(particles_.x[i]), cy = surface_.cell_y(particles_.y[i]);
-  factor_[i] = surface_.friction_factor(cx, cy);
+  const Real x = particles_.x[i], y = particles_.y[i];
+  const int cx = surface_.cell_x(x), cy = surface_.cell_y(y);
+  const Real factor = surface_.friction_factor(cx, cy);
+  if (factor != factor_[i]) mean_friction_factor_ = -1;  // the mean over the slope moved
+  factor_[i] = factor;
   cohesion_[i] = surface_.cohesion(cx, cy);
-  const bool flat = params_.toe >= 0 && particles_.x[i] > params_.toe;
+  const bool flat = params_.toe >= 0 && x > params_.toe;
   g_sin_[i] = flat ? 0 : derived_.g_sin;
   g_cos_[i] = flat ? params_.gravity : derived_.g_cos;
+  Real lo = cx * surface_.cell, hi = (cx + 1) * surface_.cell;
+  if (params_.toe >= 0 && params_.toe >= lo && params_.toe < hi) {
+    if (flat) lo = std::nextafter(params_.toe, hi);  // flat means x > toe
+    else hi = std::nextafter(params_.toe, hi);       // sloped means x <= toe
+  }
+  box_x_lo_[i] = lo;
+  box_x_hi_[i] = hi;
+  box_y_lo_[i] = cy * surface_.cell;
+  box_y_hi_[i] = (cy + 1) * surface_.cell;
 }
 
-// After a move: only what changes when the particle crosses a surface cell or the toe.
+// After a move: look up again only when the particle left its box.
 void Simulation::refresh_local_if_moved(int i) {
   const Real x = particles_.x[i], y = particles_.y[i];
-  const Real inv_cell = 1 / surface_.cell;
-  const bool same_cell = std::floor(x * inv_cell) == std::floor(local_x_[i] * inv_cell) &&
-                         std::floor(y * inv_cell) == std::floor(local_y_[i] * inv_cell);
-  const bool toe_crossed = params_.toe >= 0 && ((x > params_.toe) != (local_x_[i] > params_.toe));
-  if (!same_cell || toe_crossed) refresh_local(i);
+  if (x < box_x_lo_[i] || x >= box_x_hi_[i] || y < box_y_lo_[i] || y >= box_y_hi_[i])
+    refresh_local(i);
 }
 
 PairPotential Simulation::pair_potential() const { return potential_; }
@@ -322,7 +333,7 @@ void Simulation::rain_and_check(bool rain, bool check) {
     const Real ax = total_mass * g_sin[i] + fx[i];
     if (ax * ax + fy[i] * fy[i] > threshold * threshold) try_trigger(i);
   }
-  water_sum_ = water_sum;
+  total_water_ = water_sum;
   if (!changed_.empty()) update_status(false);
 }
 
@@ -344,7 +355,6 @@ void Simulation::step() {
     derive();
   }
   // Masses and friction changed if it rained: every resting particle is checked (Eq. 2).
-  water_sum_ = -1;
   // A quiet step's triggers happen at its end, where the rain clock already is.
   elapsed_in_step_ = anything_moving ? 0 : params_.dt;
   if (rain_acts) rain_and_check(true, true);
@@ -409,7 +419,6 @@ void Simulation::integrate(Real duration) {
   if (movers_.empty()) restore_perturbed();
   observables_.substeps = substeps;
   elapsed_in_step_ = 0;
-  mean_friction_factor_ = -1;
 }
 
 // Half kick v += (F^(a)/M - mu_d g cos(alpha) v_hat) h/2 (Eqs. 10-12); friction stops the
@@ -450,8 +459,10 @@ void Simulation::drift(Real step) {
   const Real* vx = particles_.vx.data();
   const Real* vy = particles_.vy.data();
   const Real length = params_.slope_length, width = params_.slope_width;
-  const Real inv_cell = 1 / surface_.cell;
-  const bool toe = params_.toe >= 0;
+  const Real* box_x_lo = box_x_lo_.data();
+  const Real* box_x_hi = box_x_hi_.data();
+  const Real* box_y_lo = box_y_lo_.data();
+  const Real* box_y_hi = box_y_hi_.data();
   for (const int i : movers_) {
     const Real nx = x[i] + vx[i] * step, ny = y[i] + vy[i] * step;
     x[i] = nx;
@@ -459,9 +470,8 @@ void Simulation::drift(Real step) {
     // The common case stays here: inside the domain, on the same surface cell, same side of
     // the toe, and (while the linked cells are kept) in the same cell of those.
     const bool inside = nx >= 0 && nx < length && ny >= 0 && ny < width;
-    const bool same_surface = std::floor(nx * inv_cell) == std::floor(local_x_[i] * inv_cell) &&
-                              std::floor(ny * inv_cell) == std::floor(local_y_[i] * inv_cell) &&
-                              (!toe || (nx > params_.toe) == (local_x_[i] > params_.toe));
+    const bool same_surface = nx >= box_x_lo[i] && nx < box_x_hi[i] && ny >= box_y_lo[i] &&
+                              ny < box_y_hi[i];
     if (inside && same_surface && grid_stale_) continue;
     apply_boundaries(i);
     someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
@@ -472,6 +482,8 @@ void Simulation::drift(Real step) {
 
 void Simulation::leave(int i) {
   particles_.status[i] = ParticleStatus::kLeft;
+  total_water_ -= particles_.water[i];
+  mean_friction_factor_ = -1;
   particles_.vx[i] = particles_.vy[i] = 0;
   particles_.fx[i] = particles_.fy[i] = 0;
   if (!grid_stale_) grid_.remove(i);
@@ -535,10 +547,12 @@ void Simulation::update_status(bool all_resting) {
       particles_.vx[i] = particles_.vy[i] = 0;
       changed_.push_back(i);
     }
-    if (all_resting) {
+    const bool anyone_resting =
+        static_cast<std::size_t>(particles_.size() - left_count_) > movers_.size();
+    if (all_resting && anyone_resting) {
       for (int i = 0; i < particles_.size(); ++i)
         if (particles_.status[i] == ParticleStatus::kResting) try_trigger(i);
-    } else {
+    } else if (!all_resting) {
       for (std::size_t k = 0; k < perturbed_.size(); ++k) {
         const int i = perturbed_[k];
         if (particles_.status[i] == ParticleStatus::kResting) try_trigger(i);
@@ -579,18 +593,15 @@ void Simulation::finish_step() {
     kinetic += 0.5 * (particles_.dry_mass[i] + particles_.water[i]) * v2;
     speed_sum += std::sqrt(v2);
   }
-  Real water = water_sum_, factor_sum = 0;
-  const bool refresh_factor = mean_friction_factor_ < 0;
-  if (refresh_factor || water < 0) {
-    water = 0;
-    for (int i = 0; i < n; ++i) {
-      if (particles_.status[i] == ParticleStatus::kLeft) continue;
-      water += particles_.water[i];
-      factor_sum += factor_[i];
-    }
+  if (mean_friction_factor_ < 0) {  // a particle changed surface cell or left
+    Real factor_sum = 0;
+    for (int i = 0; i < n; ++i)
+      if (particles_.status[i] != ParticleStatus::kLeft) factor_sum += factor_[i];
+    const int on_slope = n - left_count_;
+    mean_friction_factor_ = on_slope > 0 ? factor_sum / on_slope : 1;
   }
+  const Real water = total_water_;
   o.on_slope = n - left_count_;
-  if (refresh_factor) mean_friction_factor_ = o.on_slope > 0 ? factor_sum / o.on_slope : 1;
   if (!std::isfinite(kinetic)) {
     failed_ = true;
     throw NumericalError("kinetic energy became non-finite at dynamics time " +

@@ -113,7 +113,7 @@ class Simulation {
   std::uint64_t rain_key_ = 0;       // counter_uniform key of the rain stream
   std::int64_t rain_steps_ = 0;      // rain steps so far: the rain draws' counter
   std::int64_t rain_clock_steps_ = 0;  // steps in which the rain clock advanced
-  Real water_sum_ = -1;              // sum of water found by this step's rain loop; < 0: none
+  Real total_water_ = 0;             // [mass] water of the particles on the slope
   Observables observables_;
   std::vector<EventRecord> events_;
   std::vector<TriggerRecord> triggers_;
@@ -124,7 +124,7 @@ class Simulation {
   PairPotential potential_;
   // Per particle, what the surface and the slope give where it stands.
   RealArray factor_, cohesion_, g_sin_, g_cos_;
-  RealArray local_x_, local_y_;  // where those were last looked up
+  RealArray box_x_lo_, box_x_hi_, box_y_lo_, box_y_hi_;  // [length] where those stay the same
   // Interaction force from resting neighbours only: constant while they rest, so a step where
   // few particles move recomputes only the pairs that involve a moving one.
   RealArray rest_fx_, rest_fy_;

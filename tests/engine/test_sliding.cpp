@@ -70,3 +70,51 @@ TEST_CASE("dynamic friction stops a block on a gentle slope and never reverses i
   const double decel = 9.81 * (0.4 * std::cos(a) - std::sin(a));
   CHECK(previous_x - 1 == Approx(4 / (2 * decel)).epsilon(1e-3));
 }
+
+TEST_CASE("beyond the toe the ground is flat: a slider stops at v_toe^2 / (2 mu_d g)") {
+  engine::Params p = test::single_particle(30, 0, 0.5, 0.3);  // tan 30 > mu_s: released at once
+  p.toe = 20;
+  p.slope_length = 200;
+  engine::Simulation sim(p);
+  const double x0 = sim.particles().x[0];
+  for (int k = 0; k < 3000 && sim.observables().moving + (k == 0) > 0; ++k) sim.step();
+  REQUIRE(sim.particles().status[0] == engine::ParticleStatus::kResting);
+  const double a = 30 * std::acos(-1.0) / 180;
+  const double v_toe2 = 2 * 9.81 * (std::sin(a) - 0.3 * std::cos(a)) * (p.toe - x0);
+  const double expected = p.toe + v_toe2 / (2 * 0.3 * 9.81);
+  // The toe is crossed between sub-steps of at most 0.05 sigma: allow a few of them.
+  CHECK(sim.particles().x[0] == Approx(expected).margin(0.2));
+  CHECK(sim.observables().left == 0);
+}
+
+TEST_CASE("lateral edges: open lets a particle leave - a wall reflects it - periodic wraps it") {
+  for (auto lateral : {engine::LateralBoundary::kOpen, engine::LateralBoundary::kWall,
+                       engine::LateralBoundary::kPeriodic}) {
+    engine::Params p = test::single_particle(0, 0, 0, 0);  // flat and frictionless: v constant
+    p.lateral = lateral;
+    p.velocity_threshold = 0;
+    engine::Particles start;
+    start.resize(1);
+    start.x[0] = 5;
+    start.y[0] = 9;
+    start.vy[0] = 1;  // across the slope, towards y = width = 10
+    start.dry_mass[0] = p.mass;
+    start.status[0] = engine::ParticleStatus::kMoving;
+    engine::Simulation sim(p, start);
+    for (int k = 0; k < 150; ++k) sim.step();  // t = 1.5: it reaches y = 10 at t = 1
+    CAPTURE(static_cast<int>(lateral));
+    switch (lateral) {
+      case engine::LateralBoundary::kOpen:
+        CHECK(sim.observables().left == 1);
+        break;
+      case engine::LateralBoundary::kWall:
+        CHECK(sim.particles().y[0] == Approx(10 - 0.5).margin(1e-9));
+        CHECK(sim.particles().vy[0] == -1);
+        break;
+      case engine::LateralBoundary::kPeriodic:
+        CHECK(sim.particles().y[0] == Approx(0.5).margin(1e-9));
+        CHECK(sim.particles().vy[0] == 1);
+        break;
+    }
+  }
+}
