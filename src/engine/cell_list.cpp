@@ -114,37 +114,62 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   const int n = static_cast<int>(order_.size());
   // Per particle a (gathered index) its partners b, as offsets pair_start_[a] .. [a + 1].
   pair_start_.assign(static_cast<std::size_t>(n) + 1, 0);
-  pair_b_.clear();
+  if (pair_b_.size() < static_cast<std::size_t>(4 * n)) pair_b_.resize(static_cast<std::size_t>(4 * n));
+  const Real* px = px_.data();
+  const Real* py = py_.data();
+  const int* cell_start = cell_start_.data();
+  std::size_t count = 0;
+  struct Neighbour {
+    int begin, end;
+    Real shift_x, shift_y;
+  };
   for (int cx = 0; cx < ncx_; ++cx) {
     for (int cy = 0; cy < ncy_; ++cy) {
       const int c = cx * ncy_ + cy;
-      const int begin = cell_start_[c], end = cell_start_[c + 1];
+      const int begin = cell_start[c], end = cell_start[c + 1];
+      if (begin == end) continue;
+      Neighbour shell[4];
+      int shells = 0;
+      std::size_t candidates = static_cast<std::size_t>(end - begin);
+      for (const auto& offset : kShell) {
+        int nx = cx + offset[0], ny = cy + offset[1];
+        Real shift_x = 0, shift_y = 0;
+        if (nx >= ncx_) {
+          if (!domain.periodic_x) continue;
+          nx -= ncx_;
+          shift_x = domain.length;
+        }
+        if (ny < 0 || ny >= ncy_) {
+          if (!domain.periodic_y) continue;
+          shift_y = ny < 0 ? -domain.width : domain.width;
+          ny = ny < 0 ? ny + ncy_ : ny - ncy_;
+        }
+        const int d = nx * ncy_ + ny;
+        shell[shells++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y};
+        candidates += static_cast<std::size_t>(cell_start[d + 1] - cell_start[d]);
+      }
+      // Room for every candidate of this cell, so the loops below write without checks.
+      const std::size_t need = count + static_cast<std::size_t>(end - begin) * candidates;
+      if (pair_b_.size() < need) pair_b_.resize(std::max(need, 2 * pair_b_.size()));
+      int* out = pair_b_.data();
       for (int a = begin; a < end; ++a) {
-        const Real xa = px_[a], ya = py_[a];
+        const Real xa = px[a], ya = py[a];
+        // Branch-free compaction: write every candidate, keep those within reach.
         for (int b = a + 1; b < end; ++b) {
-          const Real dx = px_[b] - xa, dy = py_[b] - ya;
-          if (dx * dx + dy * dy < reach2) pair_b_.push_back(b);
+          const Real dx = px[b] - xa, dy = py[b] - ya;
+          out[count] = b;
+          count += dx * dx + dy * dy < reach2;
         }
-        for (const auto& offset : kShell) {
-          int nx = cx + offset[0], ny = cy + offset[1];
-          Real shift_x = 0, shift_y = 0;
-          if (nx >= ncx_) {
-            if (!domain.periodic_x) continue;
-            nx -= ncx_;
-            shift_x = domain.length;
-          }
-          if (ny < 0 || ny >= ncy_) {
-            if (!domain.periodic_y) continue;
-            shift_y = ny < 0 ? -domain.width : domain.width;
-            ny = ny < 0 ? ny + ncy_ : ny - ncy_;
-          }
-          const int d = nx * ncy_ + ny;
-          for (int b = cell_start_[d]; b < cell_start_[d + 1]; ++b) {
-            const Real dx = px_[b] + shift_x - xa, dy = py_[b] + shift_y - ya;
-            if (dx * dx + dy * dy < reach2) pair_b_.push_back(b);
+        for (int k = 0; k < shells; ++k) {
+          const Neighbour& nb = shell[k];
+          const Real sx = nb.shift_x - xa, sy = nb.shift_y - ya;
+          for (int b = nb.begin; b < nb.end; ++b) {
+            const Real dx = px[b] + sx, dy = py[b] + sy;
+            out[count] = b;
+            count += dx * dx + dy * dy < reach2;
           }
         }
-        pair_start_[a + 1] = static_cast<int>(pair_b_.size());
+        pair_start_[a + 1] = static_cast<int>(count);
       }
     }
   }
