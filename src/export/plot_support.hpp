@@ -12,6 +12,7 @@
 #include "export/gnuplot_script.hpp"
 #include "export/plots.hpp"
 #include "export/run_folder.hpp"
+#include "stats/insufficient_data.hpp"
 
 namespace rainslide::exporter::detail {
 
@@ -49,6 +50,20 @@ class PlotSink {
   std::string gnuplot_problem_;      // why there is no gnuplot (empty when found or not wanted)
   PlotReport report_;
 };
+
+// Runs a fit; when the stats layer refuses it (too few points, bad input) records
+// "<fit> refused: <why>" as a plot note and returns nothing, so no line is drawn.
+template <class Fn>
+auto try_fit(Plot& plot, const std::string& fit, Fn&& fn) -> std::optional<decltype(fn())> {
+  try {
+    return fn();
+  } catch (const stats::InsufficientData& e) {
+    plot.notes.push_back(fit + " refused: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    plot.notes.push_back(fit + " refused: " + e.what());
+  }
+  return std::nullopt;
+}
 
 // '# ' header lines naming the run: scenario, seed, version, horizon, status, every parameter.
 std::vector<std::string> run_header(const RunData& run);

@@ -65,17 +65,12 @@ void aftershocks_plot(PlotSink& sink, const Series& s) {
   rate.columns.push_back({"events_per_time", per_time});
   const int index = plot.dat.add_block(std::move(rate));
 
-  std::optional<stats::OmoriFit> fit;
-  try {
+  const auto fit = try_fit(plot, "Omori-Utsu fit", [&] {
     stats::OmoriParams params;
     params.main_shock_time = t0;
     params.end_time = end;
-    fit = stats::fit_omori_utsu(times, params);
-  } catch (const stats::InsufficientData& e) {
-    plot.notes.push_back(std::string("Omori-Utsu fit refused: ") + e.what());
-  } catch (const std::invalid_argument& e) {
-    plot.notes.push_back(std::string("Omori-Utsu fit refused: ") + e.what());
-  }
+    return stats::fit_omori_utsu(times, params);
+  });
   if (fit)
     plot.dat.header("fit omori_utsu: n(t) = K / (c + t)^p; method='" + fit->method +
                     "' K=" + format_number(fit->k) + " K_stderr=" + format_number(fit->k_stderr) +

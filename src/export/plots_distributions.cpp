@@ -42,10 +42,6 @@ std::string dat_ref(const Plot& plot, int index) {
   return gp_quote(plot.name + ".dat") + " index " + std::to_string(index);
 }
 
-// The refusal message of a fit, recorded everywhere; the caller draws no line.
-void refused(Plot& plot, const std::string& fit, const std::exception& e) {
-  plot.notes.push_back(fit + " refused: " + e.what());
-}
 
 // Fig. 17's fits for one run's intervals, as header lines, gnuplot constants and legend text.
 struct IntervalFits {
@@ -82,22 +78,10 @@ void energy_distribution_plot(PlotSink& sink, const Series& s) {
   const int index =
       plot.dat.add_block(histogram_block(h, "kinetic-energy histogram", "kinetic_energy"));
 
-  std::optional<stats::ExponentialLsFit> ls;
-  std::optional<stats::ExponentialMleFit> mle;
-  try {
-    ls = stats::fit_exponential_least_squares(h);
-  } catch (const stats::InsufficientData& e) {
-    refused(plot, "exponential least-squares fit", e);
-  } catch (const std::invalid_argument& e) {
-    refused(plot, "exponential least-squares fit", e);
-  }
-  try {
-    mle = stats::fit_exponential_mle(samples, h, {});
-  } catch (const stats::InsufficientData& e) {
-    refused(plot, "exponential maximum-likelihood fit", e);
-  } catch (const std::invalid_argument& e) {
-    refused(plot, "exponential maximum-likelihood fit", e);
-  }
+  const auto ls = try_fit(plot, "exponential least-squares fit",
+                          [&] { return stats::fit_exponential_least_squares(h); });
+  const auto mle = try_fit(plot, "exponential maximum-likelihood fit",
+                           [&] { return stats::fit_exponential_mle(samples, h, {}); });
   if (ls)
     plot.dat.header("fit exponential_ls: f(x) = a exp(b x); method='" + ls->method +
                     "' a=" + format_number(ls->a) + " a_stderr=" + format_number(ls->a_stderr) +
@@ -226,13 +210,10 @@ void trigger_intervals_plot(PlotSink& sink, const std::vector<Series>& series,
 
     IntervalFits f;
     const auto attempt = [&](const std::string& what, auto&& fn) {
-      try {
+      try_fit(plot, who + what, [&] {
         fn();
-      } catch (const stats::InsufficientData& e) {
-        refused(plot, who + what, e);
-      } catch (const std::invalid_argument& e) {
-        refused(plot, who + what, e);
-      }
+        return true;
+      });
     };
     attempt("power-law least-squares fit (density)", [&] {
       f.ls_density = stats::fit_power_law_least_squares(h, {stats::HistogramValue::kDensity, 3});
@@ -378,20 +359,14 @@ void event_sizes_plot(PlotSink& sink, const Series& s) {
   plot.dat.header("histogram (index 1): " + histogram_summary(d.histogram));
   plot.dat.add_block(histogram_block(d.histogram, "event-size histogram", "size"));
 
-  std::optional<stats::BValueFit> b;
-  try {
+  const auto b = try_fit(plot, "b-value fit", [&] {
     std::vector<double> positive;
     for (const double v : sizes)
       if (v > 0) positive.push_back(v);
-    const auto mags = stats::magnitudes_from_sizes(positive);
     stats::GutenbergRichterParams gr;
     gr.magnitude_min = sink.options().b_value_magnitude_min;
-    b = stats::fit_b_value(mags, gr);
-  } catch (const stats::InsufficientData& e) {
-    refused(plot, "b-value fit", e);
-  } catch (const std::invalid_argument& e) {
-    refused(plot, "b-value fit", e);
-  }
+    return stats::fit_b_value(stats::magnitudes_from_sizes(positive), gr);
+  });
   if (b)
     plot.dat.header("fit b_value: log10 N(>= M) = a - b M; method='" + b->method +
                     "' b=" + format_number(b->b) + " b_stderr=" + format_number(b->b_stderr) +
