@@ -4,59 +4,22 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/pair_kernels.hpp"
+#include "engine/pair_loop.hpp"
+
 namespace rainslide::engine {
 namespace {
-
-// Lennard-Jones 12-6: V = 4 eps (s^12 - s^6), s = sigma / R.
-struct Kernel12_6 {
-  Real sigma2, four_eps, twenty_four_eps, rc2, shift;
-  Real energy(Real r2) const {
-    const Real s2 = sigma2 / r2;
-    const Real s6 = s2 * s2 * s2;
-    return four_eps * (s6 * s6 - s6) - shift;
-  }
-  Real force_over_r(Real r2) const {
-    const Real inverse_r2 = 1 / r2;
-    const Real s2 = sigma2 * inverse_r2;
-    const Real s6 = s2 * s2 * s2;
-    return twenty_four_eps * (2 * s6 * s6 - s6) * inverse_r2;
-  }
-};
-
-// The "2-1" form: V = 4 eps (s^2 - s).
-struct Kernel2_1 {
-  Real sigma, four_eps, rc2, shift;
-  Real energy(Real r2) const {
-    const Real s = sigma / std::sqrt(r2);
-    return four_eps * (s * s - s) - shift;
-  }
-  Real force_over_r(Real r2) const {
-    const Real s = sigma / std::sqrt(r2);
-    return four_eps * (2 * s * s - s) / r2;
-  }
-};
-
-template <class Fn>
-auto with_kernel(const PairPotential& p, Fn&& fn) {
-  const Real rc2 = p.cutoff * p.cutoff;
-  if (p.kind == Potential::kLennardJones12_6) {
-    Kernel12_6 k{p.sigma * p.sigma, 4 * p.epsilon, 24 * p.epsilon, rc2, 0};
-    if (p.shift) k.shift = k.energy(rc2);
-    return fn(k);
-  }
-  Kernel2_1 k{p.sigma, 4 * p.epsilon, rc2, 0};
-  if (p.shift) k.shift = k.energy(rc2);
-  return fn(k);
-}
-
+// [length] Far enough that a padding pair is never within the cutoff, near enough that its
+// kernel stays clear of subnormal numbers.
+constexpr Real kSentinelDistance = 1e6;
 }  // namespace
 
 Real PairPotential::energy(Real r2) const {
-  return with_kernel(*this, [r2](const auto& k) { return k.energy(r2); });
+  return detail::with_kernel(*this, [r2](const auto& k) { return k.energy(r2); });
 }
 
 Real PairPotential::force_over_r(Real r2) const {
-  // No shift needed for forces: evaluate directly rather than through with_kernel.
+  // Direct, without the kernel set-up: the incremental path calls this once per pair.
   if (kind == Potential::kLennardJones12_6) {
     const Real s2 = sigma * sigma / r2;
     const Real s6 = s2 * s2 * s2;
@@ -91,10 +54,14 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   }
   for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(static_cast<std::size_t>(active));
-  px_.resize(order_.size());
-  py_.resize(order_.size());
-  fx_.assign(order_.size(), 0);
-  fy_.assign(order_.size(), 0);
+  // Two sentinels after the particles, far apart and far away: the padding pairs of the list.
+  px_.resize(order_.size() + 2);
+  py_.resize(order_.size() + 2);
+  px_[order_.size()] = -kSentinelDistance;
+  px_[order_.size() + 1] = kSentinelDistance;
+  py_[order_.size()] = py_[order_.size() + 1] = 0;
+  fx_.assign(order_.size() + 2, 0);
+  fy_.assign(order_.size() + 2, 0);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) {
     const int c = cell_of_[i];
@@ -109,17 +76,21 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
 // Verlet list (Verlet 1967) over the cell list: every pair closer than cutoff + skin, found
 // with the half shell of Fig. 2b, kept until some particle has moved half a skin.
 void CellList::make_pairs(const Domain& domain, Real reach) {
-  constexpr int kShell[4][2] = {{1, -1}, {1, 0}, {1, 1}, {0, 1}};
+  // (0, 1) first: away from the edges it follows the cell itself in memory, and (1, -1),
+  // (1, 0), (1, 1) follow each other, so most cells scan two contiguous runs, not five.
+  constexpr int kShell[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
   const Real reach2 = reach * reach;
   const int n = static_cast<int>(order_.size());
-  // Per particle a (gathered index) its partners b, as offsets pair_start_[a] .. [a + 1].
-  pair_start_.assign(static_cast<std::size_t>(n) + 1, 0);
-  if (pair_b_.size() < static_cast<std::size_t>(4 * n)) pair_b_.resize(static_cast<std::size_t>(4 * n));
+  // Flat pairs (a, b) in gathered indices, grouped by a.
+  if (pair_b_.size() < static_cast<std::size_t>(4 * n)) {
+    pair_a_.resize(static_cast<std::size_t>(4 * n));
+    pair_b_.resize(static_cast<std::size_t>(4 * n));
+  }
   const Real* px = px_.data();
   const Real* py = py_.data();
   const int* cell_start = cell_start_.data();
   std::size_t count = 0;
-  struct Neighbour {
+  struct Run {  // candidates b in [begin, end), seen across the edges shifted by (x, y)
     int begin, end;
     Real shift_x, shift_y;
   };
@@ -128,9 +99,8 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       const int c = cx * ncy_ + cy;
       const int begin = cell_start[c], end = cell_start[c + 1];
       if (begin == end) continue;
-      Neighbour shell[4];
-      int shells = 0;
-      std::size_t candidates = static_cast<std::size_t>(end - begin);
+      Run runs[5] = {{begin, end, 0, 0}};  // runs[0] starts at the cell itself: b > a there
+      int run_count = 1;
       for (const auto& offset : kShell) {
         int nx = cx + offset[0], ny = cy + offset[1];
         Real shift_x = 0, shift_y = 0;
@@ -145,34 +115,51 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
           ny = ny < 0 ? ny + ncy_ : ny - ncy_;
         }
         const int d = nx * ncy_ + ny;
-        shell[shells++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y};
-        candidates += static_cast<std::size_t>(cell_start[d + 1] - cell_start[d]);
+        Run& last = runs[run_count - 1];
+        if (cell_start[d] == last.end && shift_x == last.shift_x && shift_y == last.shift_y)
+          last.end = cell_start[d + 1];
+        else
+          runs[run_count++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y};
       }
+      std::size_t candidates = 0;
+      for (int k = 0; k < run_count; ++k)
+        candidates += static_cast<std::size_t>(runs[k].end - runs[k].begin);
       // Room for every candidate of this cell, so the loops below write without checks.
       const std::size_t need = count + static_cast<std::size_t>(end - begin) * candidates;
-      if (pair_b_.size() < need) pair_b_.resize(std::max(need, 2 * pair_b_.size()));
-      int* out = pair_b_.data();
+      if (pair_b_.size() < need + kPairBlock) {
+        const std::size_t size = std::max(need + kPairBlock, 2 * pair_b_.size());
+        pair_a_.resize(size);
+        pair_b_.resize(size);
+      }
+      int* out_a = pair_a_.data();
+      int* out_b = pair_b_.data();
       for (int a = begin; a < end; ++a) {
         const Real xa = px[a], ya = py[a];
-        // Branch-free compaction: write every candidate, keep those within reach.
-        for (int b = a + 1; b < end; ++b) {
-          const Real dx = px[b] - xa, dy = py[b] - ya;
-          out[count] = b;
-          count += dx * dx + dy * dy < reach2;
-        }
-        for (int k = 0; k < shells; ++k) {
-          const Neighbour& nb = shell[k];
-          const Real sx = nb.shift_x - xa, sy = nb.shift_y - ya;
-          for (int b = nb.begin; b < nb.end; ++b) {
+        for (int k = 0; k < run_count; ++k) {
+          const Run& run = runs[k];
+          const Real sx = run.shift_x - xa, sy = run.shift_y - ya;
+          // Branch-free compaction: write every candidate, keep those within reach.
+          for (int b = k == 0 ? a + 1 : run.begin; b < run.end; ++b) {
             const Real dx = px[b] + sx, dy = py[b] + sy;
-            out[count] = b;
+            out_a[count] = a;
+            out_b[count] = b;
             count += dx * dx + dy * dy < reach2;
           }
         }
-        pair_start_[a + 1] = static_cast<int>(count);
       }
     }
   }
+  if (pair_b_.size() < count + kPairBlock) {
+    pair_a_.resize(count + kPairBlock);
+    pair_b_.resize(count + kPairBlock);
+  }
+  // Pad to whole blocks with the sentinel pair.
+  while (count % kPairBlock != 0) {
+    pair_a_[count] = n;
+    pair_b_[count] = n + 1;
+    ++count;
+  }
+  pair_count_ = count;
 }
 
 // Gathers the positions in list order and says whether the list still holds: same set of
@@ -197,46 +184,6 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
   return true;
 }
 
-template <bool kPeriodicX, bool kPeriodicY, class Kernel>
-Real CellList::pair_loop(const Kernel& kernel, const Domain& domain, bool want_energy) {
-  const Real rc2 = kernel.rc2;
-  const Real length = domain.length, width = domain.width;
-  const Real half_length = length / 2, half_width = width / 2;
-  const int* start = pair_start_.data();
-  const int* partner = pair_b_.data();
-  const Real* px = px_.data();
-  const Real* py = py_.data();
-  Real* fx = fx_.data();
-  Real* fy = fy_.data();
-  Real energy = 0;
-  const int n = static_cast<int>(order_.size());
-  for (int a = 0; a < n; ++a) {
-    const Real xa = px[a], ya = py[a];
-    Real fxa = 0, fya = 0;  // in registers: no store-to-load chain through fx[a]
-    for (int p = start[a]; p < start[a + 1]; ++p) {
-      const int b = partner[p];
-      Real dx = px[b] - xa;
-      Real dy = py[b] - ya;
-      // Minimum image by comparison: the box is at least three reaches wide.
-      if constexpr (kPeriodicX) dx = dx > half_length ? dx - length : dx < -half_length ? dx + length : dx;
-      if constexpr (kPeriodicY) dy = dy > half_width ? dy - width : dy < -half_width ? dy + width : dy;
-      const Real r2 = dx * dx + dy * dy;
-      // Masked, not branched: about 40 % of list pairs lie in the skin, unpredictably. Pairs in
-      // the skin are at r >= cutoff > 0, so evaluating the kernel there is harmless.
-      const Real inside = r2 < rc2 ? 1.0 : 0.0;
-      const Real f = kernel.force_over_r(r2) * inside;
-      fxa -= f * dx;
-      fya -= f * dy;
-      fx[b] += f * dx;
-      fy[b] += f * dy;
-      if (want_energy) energy += kernel.energy(r2) * inside;
-    }
-    fx[a] += fxa;
-    fy[a] += fya;
-  }
-  return energy;
-}
-
 Real CellList::compute_forces(Particles& particles, const PairPotential& potential,
                               const Domain& domain, bool want_energy) {
   if (!gather_if_valid(particles, domain, potential.cutoff)) {
@@ -255,12 +202,10 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
   }
   std::fill(fx_.begin(), fx_.end(), 0);
   std::fill(fy_.begin(), fy_.end(), 0);
-  const Real energy = with_kernel(potential, [&](const auto& k) {
-    if (domain.periodic_x && domain.periodic_y) return pair_loop<true, true>(k, domain, want_energy);
-    if (domain.periodic_x) return pair_loop<true, false>(k, domain, want_energy);
-    if (domain.periodic_y) return pair_loop<false, true>(k, domain, want_energy);
-    return pair_loop<false, false>(k, domain, want_energy);
-  });
+  const PairList pairs{pair_a_.data(), pair_b_.data(), pair_count_};
+  accumulate_pair_forces(potential, domain, pairs, px_.data(), py_.data(), fx_.data(), fy_.data(),
+                         simd_path_);
+  const Real energy = want_energy ? pair_energy(potential, domain, pairs, px_.data(), py_.data()) : 0;
   if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
     particles.fx.setZero();
     particles.fy.setZero();

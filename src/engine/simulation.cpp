@@ -8,8 +8,24 @@
 #include <sstream>
 
 #include "engine/analytic.hpp"
+#include "engine/motion.hpp"
 
 namespace rainslide::engine {
+namespace {
+
+// body(i) for every mover i, ascending. When everyone moves (the bulk of an avalanche, the
+// gas benchmark) the loop runs over 0..n-1 directly, which the compiler can vectorise.
+template <class Body>
+[[gnu::always_inline]] inline void for_each_mover(const std::vector<int>& movers, int n,
+                                                  Body&& body) {
+  if (static_cast<int>(movers.size()) == n) {
+    for (int i = 0; i < n; ++i) body(i);
+  } else {
+    for (const int i : movers) body(i);
+  }
+}
+
+}  // namespace
 
 Simulation::Simulation(const Params& params) : params_(params) {
   validate(params_);
@@ -367,16 +383,10 @@ void Simulation::step() {
 
 // Largest sub-step such that no moving particle travels more than max_displacement * sigma:
 // |v| h + |a| h^2 / 2 <= d.
-Real Simulation::substep_limit() const {
+Real Simulation::substep_limit() {
   // With the largest speed and acceleration of any mover the bound is conservative for all.
-  Real max_v2 = 0, max_a2 = 0;
-  for (int i : movers_) {
-    const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-    const Real v2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
-    const Real a2 = active_force_squared(i, total_mass) / (total_mass * total_mass);
-    max_v2 = std::max(max_v2, v2);
-    max_a2 = std::max(max_a2, a2);
-  }
+  const MotionBound bound = motion_bound(motion_arrays(), mover_set());
+  const Real max_v2 = bound.max_speed2, max_a2 = bound.max_acceleration2;
   const Real d = params_.max_displacement * derived_.sigma;
   const Real speed = std::sqrt(max_v2), accel = std::sqrt(max_a2);
   if (speed == 0 && accel == 0) return std::numeric_limits<Real>::infinity();
@@ -424,58 +434,38 @@ void Simulation::integrate(Real duration) {
 // Half kick v += (F^(a)/M - mu_d g cos(alpha) v_hat) h/2 (Eqs. 10-12); friction stops the
 // particle rather than reversing it.
 void Simulation::kick(Real half_step) {
-  // Raw pointers: the arrays cannot alias, and the compiler would reload them through `this`.
-  Real* vx = particles_.vx.data();
-  Real* vy = particles_.vy.data();
-  const Real* fx = particles_.fx.data();
-  const Real* fy = particles_.fy.data();
-  const Real* dry = particles_.dry_mass.data();
-  const Real* water = particles_.water.data();
-  const Real* g_sin = g_sin_.data();
-  const Real* g_cos = g_cos_.data();
-  const Real* factor = factor_.data();
-  const Real mu_d = derived_.dynamic_friction;
-  for (const int i : movers_) {
-    const Real inverse_mass = 1 / (dry[i] + water[i]);
-    Real ux = vx[i] + (g_sin[i] + fx[i] * inverse_mass) * half_step;
-    Real uy = vy[i] + fy[i] * inverse_mass * half_step;
-    if (mu_d > 0) {
-      const Real speed = std::sqrt(ux * ux + uy * uy);
-      const Real friction_dv = mu_d * factor[i] * g_cos[i] * half_step;
-      const Real keep = speed > friction_dv ? 1 - friction_dv / speed : 0;
-      ux *= keep;
-      uy *= keep;
-    }
-    vx[i] = ux;
-    vy[i] = uy;
-  }
+  half_kick(motion_arrays(), mover_set(), derived_.dynamic_friction, half_step);
+}
+
+MotionArrays Simulation::motion_arrays() {
+  Particles& p = particles_;
+  return {p.x.data(),        p.y.data(),        p.vx.data(),        p.vy.data(),
+          p.fx.data(),       p.fy.data(),       p.dry_mass.data(),  p.water.data(),
+          g_sin_.data(),     g_cos_.data(),     factor_.data(),     box_x_lo_.data(),
+          box_x_hi_.data(),  box_y_lo_.data(),  box_y_hi_.data()};
+}
+
+// When everyone on the slope moves the passes run over all ids, in SIMD.
+MoverSet Simulation::mover_set() const {
+  const int n = particles_.size();
+  const int count = static_cast<int>(movers_.size());
+  return {count == n ? nullptr : movers_.data(), count};
 }
 
 void Simulation::drift(Real step) {
-  bool someone_left = false;
   if (bulk_motion()) grid_stale_ = true;
-  Real* x = particles_.x.data();
-  Real* y = particles_.y.data();
-  const Real* vx = particles_.vx.data();
-  const Real* vy = particles_.vy.data();
-  const Real length = params_.slope_length, width = params_.slope_width;
-  const Real* box_x_lo = box_x_lo_.data();
-  const Real* box_x_hi = box_x_hi_.data();
-  const Real* box_y_lo = box_y_lo_.data();
-  const Real* box_y_hi = box_y_hi_.data();
-  for (const int i : movers_) {
-    const Real nx = x[i] + vx[i] * step, ny = y[i] + vy[i] * step;
-    x[i] = nx;
-    y[i] = ny;
-    // The common case stays here: inside the domain, on the same surface cell, same side of
-    // the toe, and (while the linked cells are kept) in the same cell of those.
-    const bool inside = nx >= 0 && nx < length && ny >= 0 && ny < width;
-    const bool same_surface = nx >= box_x_lo[i] && nx < box_x_hi[i] && ny >= box_y_lo[i] &&
-                              ny < box_y_hi[i];
-    if (inside && same_surface && grid_stale_) continue;
+  // The move, then a closer look at those that left the domain, their surface cell or the
+  // toe's side, and at every mover while the linked cells are kept.
+  crossed_.resize(static_cast<std::size_t>(particles_.size()));
+  const int crossings = engine::drift(motion_arrays(), mover_set(), step, params_.slope_length,
+                                      params_.slope_width, !grid_stale_, crossed_.data());
+  if (crossings == 0) return;
+  bool someone_left = false;
+  for_each_mover(movers_, particles_.size(), [&](int i) {
+    if (!crossed_[i]) return;
     apply_boundaries(i);
     someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
-  }
+  });
   if (someone_left)
     std::erase_if(movers_, [&](int i) { return particles_.status[i] == ParticleStatus::kLeft; });
 }
@@ -537,16 +527,17 @@ void Simulation::update_status(bool all_resting) {
   // Triggers found by rain_and_check are already in changed_.
   const std::size_t already = changed_.size();
   if (already == 0) {
-    for (int i : movers_) {
-      const Real vx = particles_.vx[i], vy = particles_.vy[i];
-      if (vx * vx + vy * vy >= v2_threshold) continue;
+    Real* vx = particles_.vx.data();
+    Real* vy = particles_.vy.data();
+    for_each_mover(movers_, particles_.size(), [&](int i) {
+      if (vx[i] * vx[i] + vy[i] * vy[i] >= v2_threshold) return;
       const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
       const Real threshold = static_threshold(i, total_mass);
-      if (active_force_squared(i, total_mass) > threshold * threshold) continue;
+      if (active_force_squared(i, total_mass) > threshold * threshold) return;
       particles_.status[i] = ParticleStatus::kResting;
-      particles_.vx[i] = particles_.vy[i] = 0;
+      vx[i] = vy[i] = 0;
       changed_.push_back(i);
-    }
+    });
     const bool anyone_resting =
         static_cast<std::size_t>(particles_.size() - left_count_) > movers_.size();
     if (all_resting && anyone_resting) {
@@ -588,11 +579,15 @@ void Simulation::finish_step() {
   Observables& o = observables_;
   const int n = particles_.size();
   Real kinetic = 0, speed_sum = 0;
-  for (int i : movers_) {
-    const Real v2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
-    kinetic += 0.5 * (particles_.dry_mass[i] + particles_.water[i]) * v2;
+  const Real* vx = particles_.vx.data();
+  const Real* vy = particles_.vy.data();
+  const Real* dry = particles_.dry_mass.data();
+  const Real* water = particles_.water.data();
+  for_each_mover(movers_, n, [&](int i) {
+    const Real v2 = vx[i] * vx[i] + vy[i] * vy[i];
+    kinetic += 0.5 * (dry[i] + water[i]) * v2;
     speed_sum += std::sqrt(v2);
-  }
+  });
   if (mean_friction_factor_ < 0) {  // a particle changed surface cell or left
     Real factor_sum = 0;
     for (int i = 0; i < n; ++i)
@@ -600,7 +595,7 @@ void Simulation::finish_step() {
     const int on_slope = n - left_count_;
     mean_friction_factor_ = on_slope > 0 ? factor_sum / on_slope : 1;
   }
-  const Real water = total_water_;
+
   o.on_slope = n - left_count_;
   if (!std::isfinite(kinetic)) {
     failed_ = true;
@@ -612,7 +607,7 @@ void Simulation::finish_step() {
   o.moving = moving;
   o.left = left_count_;
   o.mean_speed_moving = moving > 0 ? speed_sum / moving : 0;
-  o.total_water = water;
+  o.total_water = total_water_;
   o.mean_static_friction = derived_.static_friction * mean_friction_factor_;
   o.mean_dynamic_friction = derived_.dynamic_friction * mean_friction_factor_;
   o.events = static_cast<std::int64_t>(events_.size());

@@ -9,6 +9,7 @@
 
 #include "engine/cell_grid.hpp"
 #include "engine/cell_list.hpp"
+#include "engine/motion.hpp"
 #include "engine/observables.hpp"
 #include "engine/param_table.hpp"
 #include "engine/params.hpp"
@@ -88,8 +89,10 @@ class Simulation {
   [[nodiscard]] bool bulk_motion() const;
   void rain_and_check(bool rain, bool check);
   void integrate(Real duration);
-  [[nodiscard]] Real substep_limit() const;
+  [[nodiscard]] Real substep_limit();
   void kick(Real half_step);
+  [[nodiscard]] MotionArrays motion_arrays();
+  [[nodiscard]] MoverSet mover_set() const;
   void drift(Real step);
   void compute_forces();
   void compute_forces_sparse();
@@ -134,6 +137,7 @@ class Simulation {
   bool all_perturbed_ = false;
   bool grid_stale_ = true;            // grid_ needs a rebuild before its next use
   std::vector<int> changed_;          // status changes in the current sub-step
+  std::vector<unsigned char> crossed_;  // per particle: drift says it needs apply_boundaries
   Real elapsed_in_step_ = 0;          // [time] sub-step time already integrated in this step
   Real mean_friction_factor_ = -1;    // over particles on the slope; < 0: to refresh
   int left_count_ = 0;

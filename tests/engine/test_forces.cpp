@@ -88,3 +88,32 @@ TEST_CASE("the simulation's incremental forces equal the brute force during aval
   CHECK(checked >= 10);  // the scene really had motion to check
   INFO("of which with many movers (full pair loop): " << checked_full);
 }
+
+TEST_CASE("the SSE2 and AVX2 pair loops give the same bits") {
+  // Both compute each pair lane by lane with the scalar operations and add in list order, so a
+  // run does not depend on the CPU it meets. Where the CPU lacks AVX2 both calls take SSE2.
+  INFO("AVX2 on this CPU: " << engine::wide_simd_available());
+  for (auto kind : {engine::Potential::kLennardJones12_6, engine::Potential::kLennardJones2_1}) {
+    for (bool periodic : {false, true}) {
+      const engine::Domain domain{15.1, 9.7, periodic, !periodic};
+      const engine::PairPotential potential{kind, 0.9, 0.85, 1.2, true};
+      engine::Particles wide = random_particles(500, domain, 7);
+      engine::Particles baseline = wide;
+      engine::Particles brute = wide;
+      engine::CellList wide_cells, baseline_cells;
+      baseline_cells.set_simd_path(engine::SimdPath::kBaseline);
+      const Real e_wide = wide_cells.compute_forces(wide, potential, domain, true);
+      const Real e_baseline = baseline_cells.compute_forces(baseline, potential, domain, true);
+      engine::brute_force_forces(brute, potential, domain, false);
+      CAPTURE(static_cast<int>(kind), periodic);
+      CHECK(e_wide == e_baseline);
+      int differing = 0;
+      for (int i = 0; i < wide.size(); ++i)
+        differing += wide.fx[i] != baseline.fx[i] || wide.fy[i] != baseline.fy[i];
+      CHECK(differing == 0);
+      const Real scale = brute.fx.abs().maxCoeff() + brute.fy.abs().maxCoeff();
+      CHECK((wide.fx - brute.fx).abs().maxCoeff() <= 1e-10 * scale);
+      CHECK((wide.fy - brute.fy).abs().maxCoeff() <= 1e-10 * scale);
+    }
+  }
+}

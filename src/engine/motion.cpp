@@ -1,0 +1,157 @@
+// The sub-step passes of motion.hpp, written once per lane type (Real, 2 or 4 lanes).
+#include "engine/motion.hpp"
+
+#include "engine/simd.hpp"
+
+namespace rainslide::engine {
+namespace {
+
+using simd::load;
+using simd::select;
+using simd::splat;
+using simd::store;
+using simd::Vec2;
+using simd::Vec4;
+
+// Lane values of arrays[ids...]: contiguous for vectors, one element for Real.
+template <class T>
+[[gnu::always_inline]] inline T at(const Real* a, int i) {
+  return load<T>(a + i);
+}
+
+template <class T, bool kFriction>
+[[gnu::always_inline]] inline void half_kick_at(const MotionArrays& m, int i, Real mu_d,
+                                                Real half_step) {
+  const T inverse_mass = 1.0 / (at<T>(m.dry_mass, i) + at<T>(m.water, i));
+  T ux = at<T>(m.vx, i) + (at<T>(m.g_sin, i) + at<T>(m.fx, i) * inverse_mass) * half_step;
+  T uy = at<T>(m.vy, i) + at<T>(m.fy, i) * inverse_mass * half_step;
+  if constexpr (kFriction) {
+    const T speed = simd::lane_sqrt(ux * ux + uy * uy);
+    const T friction_dv = mu_d * at<T>(m.factor, i) * at<T>(m.g_cos, i) * half_step;
+    const T keep = select(speed > friction_dv, 1.0 - friction_dv / speed, splat<T>(0));
+    ux *= keep;
+    uy *= keep;
+  }
+  store(m.vx + i, ux);
+  store(m.vy + i, uy);
+}
+
+template <class T>
+[[gnu::always_inline]] inline int drift_at(const MotionArrays& m, int i, Real step, Real length,
+                                           Real width, bool look_at_all, unsigned char* look) {
+  const T nx = at<T>(m.x, i) + at<T>(m.vx, i) * step;
+  const T ny = at<T>(m.y, i) + at<T>(m.vy, i) * step;
+  store(m.x + i, nx);
+  store(m.y + i, ny);
+  const T zero = splat<T>(0);
+  // Non-short-circuit operators: the test stays branch-free.
+  const auto stays = (nx >= zero) & (nx < splat<T>(length)) & (ny >= zero) &
+                     (ny < splat<T>(width)) & (nx >= at<T>(m.box_x_lo, i)) &
+                     (nx < at<T>(m.box_x_hi, i)) & (ny >= at<T>(m.box_y_lo, i)) &
+                     (ny < at<T>(m.box_y_hi, i));
+  int count = 0;
+  for (int k = 0; k < simd::kLanes<T>; ++k) {
+    const bool flag = !simd::lane_set(stays, k) || look_at_all;
+    look[i + k] = static_cast<unsigned char>(flag);
+    count += flag;
+  }
+  return count;
+}
+
+template <class T>
+[[gnu::always_inline]] inline void bound_at(const MotionArrays& m, int i, T& max_v2, T& max_a2) {
+  const T vx = at<T>(m.vx, i), vy = at<T>(m.vy, i);
+  const T total_mass = at<T>(m.dry_mass, i) + at<T>(m.water, i);
+  const T ax = total_mass * at<T>(m.g_sin, i) + at<T>(m.fx, i);  // F^(a), Eqs. 3-4
+  const T ay = at<T>(m.fy, i);
+  const T v2 = vx * vx + vy * vy;
+  const T a2 = (ax * ax + ay * ay) / (total_mass * total_mass);
+  // As std::max(max, value): a NaN value never replaces the running maximum.
+  max_v2 = select(max_v2 < v2, v2, max_v2);
+  max_a2 = select(max_a2 < a2, a2, max_a2);
+}
+
+// fn.template operator()<T>(i) over the movers: vectors of V over 0..n-1 when ids is null
+// (then a scalar tail), one id at a time otherwise.
+template <class V, class Fn>
+[[gnu::always_inline]] inline void over_movers(MoverSet movers, Fn&& fn) {
+  if (movers.ids != nullptr) {
+    for (int k = 0; k < movers.count; ++k) fn.template operator()<Real>(movers.ids[k]);
+    return;
+  }
+  constexpr int kW = simd::kLanes<V>;
+  int i = 0;
+  for (; i + kW <= movers.count; i += kW) fn.template operator()<V>(i);
+  for (; i < movers.count; ++i) fn.template operator()<Real>(i);
+}
+
+template <class V>
+[[gnu::always_inline]] inline void half_kick_impl(const MotionArrays& m, MoverSet movers,
+                                                  Real mu_d, Real half_step) {
+  if (mu_d > 0)
+    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) { half_kick_at<T, true>(m, i, mu_d, half_step); });
+  else
+    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) { half_kick_at<T, false>(m, i, mu_d, half_step); });
+}
+
+template <class V>
+[[gnu::always_inline]] inline int drift_impl(const MotionArrays& m, MoverSet movers, Real step,
+                                             Real length, Real width, bool look_at_all,
+                                             unsigned char* look) {
+  int count = 0;
+  over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+    count += drift_at<T>(m, i, step, length, width, look_at_all, look);
+  });
+  return count;
+}
+
+template <class V>
+[[gnu::always_inline]] inline MotionBound bound_impl(const MotionArrays& m, MoverSet movers) {
+  V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
+  Real v2 = 0, a2 = 0;
+  over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+    if constexpr (simd::kLanes<T> == 1) bound_at<Real>(m, i, v2, a2);
+    else bound_at<V>(m, i, wide_v2, wide_a2);
+  });
+  for (int k = 0; k < simd::kLanes<V>; ++k) {
+    v2 = v2 < wide_v2[k] ? wide_v2[k] : v2;
+    a2 = a2 < wide_a2[k] ? wide_a2[k] : a2;
+  }
+  return {v2, a2};
+}
+
+[[gnu::target("avx2")]] void half_kick_avx2(const MotionArrays& m, MoverSet movers, Real mu_d,
+                                            Real half_step) {
+  half_kick_impl<Vec4>(m, movers, mu_d, half_step);
+}
+[[gnu::target("avx2")]] int drift_avx2(const MotionArrays& m, MoverSet movers, Real step,
+                                       Real length, Real width, bool look_at_all,
+                                       unsigned char* look) {
+  return drift_impl<Vec4>(m, movers, step, length, width, look_at_all, look);
+}
+[[gnu::target("avx2")]] MotionBound bound_avx2(const MotionArrays& m, MoverSet movers) {
+  return bound_impl<Vec4>(m, movers);
+}
+
+}  // namespace
+
+void half_kick(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction, Real half_step) {
+  if (movers.ids == nullptr && simd::wide_available())
+    half_kick_avx2(arrays, movers, dynamic_friction, half_step);
+  else
+    half_kick_impl<Vec2>(arrays, movers, dynamic_friction, half_step);
+}
+
+int drift(const MotionArrays& arrays, MoverSet movers, Real step, Real length, Real width,
+          bool look_at_all, unsigned char* look) {
+  if (movers.ids == nullptr && simd::wide_available())
+    return drift_avx2(arrays, movers, step, length, width, look_at_all, look);
+  return drift_impl<Vec2>(arrays, movers, step, length, width, look_at_all, look);
+}
+
+MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers) {
+  if (movers.ids == nullptr && simd::wide_available()) return bound_avx2(arrays, movers);
+  return bound_impl<Vec2>(arrays, movers);
+}
+
+}  // namespace rainslide::engine

@@ -1,0 +1,41 @@
+// The force loop over a flat Verlet pair list, vectorised: several pairs' arithmetic at once,
+// then their forces added one pair at a time in list order. Every path (SSE2 baseline, AVX2
+// where the CPU has it) computes the same bits per pair and adds them in the same order, so the
+// results do not depend on the machine the run happens on.
+#pragma once
+
+#include <cstddef>
+
+#include "engine/pair_potential.hpp"
+
+namespace rainslide::engine {
+
+// Pair lists passed to accumulate_pair_forces are padded to a multiple of this.
+inline constexpr int kPairBlock = 4;
+
+enum class SimdPath {
+  kAuto,      // the widest this CPU supports
+  kBaseline,  // SSE2, every x86-64 CPU
+};
+
+struct PairList {
+  const int* a = nullptr;  // pair p is (a[p], b[p]), indices into the position arrays
+  const int* b = nullptr;
+  std::size_t count = 0;   // a multiple of kPairBlock; padding pairs lie beyond the cutoff
+};
+
+// Adds to fx, fy the interaction force of every listed pair closer than the cutoff
+// (Eqs. 6-7, Newton's third law: -f on a, +f on b). Periodic directions use the minimum image;
+// the box must be at least three reaches of the list wide.
+void accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
+                            const PairList& pairs, const Real* px, const Real* py, Real* fx,
+                            Real* fy, SimdPath path = SimdPath::kAuto);
+
+// Sum of the pair energies (Eq. 6, as truncated) over the listed pairs closer than the cutoff.
+[[nodiscard]] Real pair_energy(const PairPotential& potential, const Domain& domain,
+                               const PairList& pairs, const Real* px, const Real* py);
+
+// Whether SimdPath::kAuto takes a wider path than the baseline on this CPU.
+[[nodiscard]] bool wide_simd_available();
+
+}  // namespace rainslide::engine
