@@ -55,21 +55,19 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(static_cast<std::size_t>(active));
   // Two sentinels after the particles, far apart and far away: the padding pairs of the list.
-  px_.resize(order_.size() + 2);
-  py_.resize(order_.size() + 2);
-  px_[order_.size()] = -kSentinelDistance;
-  px_[order_.size() + 1] = kSentinelDistance;
-  py_[order_.size()] = py_[order_.size() + 1] = 0;
-  fx_.assign(order_.size() + 2, 0);
-  fy_.assign(order_.size() + 2, 0);
+  const std::size_t slots = 2 * (order_.size() + 2);
+  position_.assign(slots, 0);
+  position_[2 * order_.size()] = -kSentinelDistance;
+  position_[2 * order_.size() + 2] = kSentinelDistance;
+  force_.assign(slots, 0);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (int i = 0; i < n; ++i) {
     const int c = cell_of_[i];
     if (c < 0) continue;
     const int k = fill[c]++;
     order_[k] = i;
-    px_[k] = particles.x[i];
-    py_[k] = particles.y[i];
+    position_[2 * k] = particles.x[i];
+    position_[2 * k + 1] = particles.y[i];
   }
 }
 
@@ -86,8 +84,7 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
     pair_a_.resize(static_cast<std::size_t>(4 * n));
     pair_b_.resize(static_cast<std::size_t>(4 * n));
   }
-  const Real* px = px_.data();
-  const Real* py = py_.data();
+  const Real* position = position_.data();
   const int* cell_start = cell_start_.data();
   std::size_t count = 0;
   struct Run {  // candidates b in [begin, end), seen across the edges shifted by (x, y)
@@ -99,7 +96,8 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       const int c = cx * ncy_ + cy;
       const int begin = cell_start[c], end = cell_start[c + 1];
       if (begin == end) continue;
-      Run runs[5] = {{begin, end, 0, 0}};  // runs[0] starts at the cell itself: b > a there
+      Run runs[5];  // not value-initialised: this runs once per cell
+      runs[0] = {begin, end, 0, 0};  // the cell itself: b > a there
       int run_count = 1;
       for (const auto& offset : kShell) {
         int nx = cx + offset[0], ny = cy + offset[1];
@@ -134,13 +132,13 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       int* out_a = pair_a_.data();
       int* out_b = pair_b_.data();
       for (int a = begin; a < end; ++a) {
-        const Real xa = px[a], ya = py[a];
+        const Real xa = position[2 * a], ya = position[2 * a + 1];
         for (int k = 0; k < run_count; ++k) {
           const Run& run = runs[k];
           const Real sx = run.shift_x - xa, sy = run.shift_y - ya;
           // Branch-free compaction: write every candidate, keep those within reach.
           for (int b = k == 0 ? a + 1 : run.begin; b < run.end; ++b) {
-            const Real dx = px[b] + sx, dy = py[b] + sy;
+            const Real dx = position[2 * b] + sx, dy = position[2 * b + 1] + sy;
             out_a[count] = a;
             out_b[count] = b;
             count += dx * dx + dy * dy < reach2;
@@ -174,9 +172,9 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
     const int i = order_[k];
     if (particles.status[i] == ParticleStatus::kLeft) return false;
     const Real x = particles.x[i], y = particles.y[i];
-    px_[k] = x;
-    py_[k] = y;
-    Real dx = x - x_built_[k], dy = y - y_built_[k];
+    position_[2 * k] = x;
+    position_[2 * k + 1] = y;
+    Real dx = x - position_built_[2 * k], dy = y - position_built_[2 * k + 1];
     if (domain.periodic_x) dx = std::min(std::abs(dx), domain.length - std::abs(dx));
     if (domain.periodic_y) dy = std::min(std::abs(dy), domain.width - std::abs(dy));
     if (dx * dx + dy * dy > limit2) return false;
@@ -195,24 +193,21 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
       skin_ = 0;
     build(particles, domain, potential.cutoff + skin_);
     make_pairs(domain, potential.cutoff + skin_);
-    x_built_ = px_;
-    y_built_ = py_;
+    position_built_ = position_;
     cutoff_ = potential.cutoff;
     domain_ = domain;
   }
-  std::fill(fx_.begin(), fx_.end(), 0);
-  std::fill(fy_.begin(), fy_.end(), 0);
+  std::fill(force_.begin(), force_.end(), 0);
   const PairList pairs{pair_a_.data(), pair_b_.data(), pair_count_};
-  accumulate_pair_forces(potential, domain, pairs, px_.data(), py_.data(), fx_.data(), fy_.data(),
-                         simd_path_);
-  const Real energy = want_energy ? pair_energy(potential, domain, pairs, px_.data(), py_.data()) : 0;
+  accumulate_pair_forces(potential, domain, pairs, position_.data(), force_.data(), simd_path_);
+  const Real energy = want_energy ? pair_energy(potential, domain, pairs, position_.data()) : 0;
   if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
     particles.fx.setZero();
     particles.fy.setZero();
   }
   for (std::size_t k = 0; k < order_.size(); ++k) {
-    particles.fx[order_[k]] = fx_[k];
-    particles.fy[order_[k]] = fy_[k];
+    particles.fx[order_[k]] = force_[2 * k];
+    particles.fy[order_[k]] = force_[2 * k + 1];
   }
   return energy;
 }

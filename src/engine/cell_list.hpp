@@ -31,13 +31,14 @@ class CellList {
   Real cell_x_ = 1, cell_y_ = 1;
   std::vector<int> cell_start_;    // ncx*ncy + 1 offsets into order_
   std::vector<int> order_;         // particle ids in cell order
-  std::vector<Real> px_, py_, fx_, fy_;  // gathered positions and forces, in cell order, then
-                                         // two sentinels (the padding pairs' ends)
+  // Gathered positions and forces in cell order, (x, y) interleaved, then two sentinels (the
+  // padding pairs' ends).
+  std::vector<Real> position_, force_;
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
   std::vector<int> pair_a_, pair_b_;  // Verlet list: pairs within reach, grouped by a, padded
   std::size_t pair_count_ = 0;        // pairs in use, a multiple of kPairBlock
   SimdPath simd_path_ = SimdPath::kAuto;
-  std::vector<Real> x_built_, y_built_;  // positions when the list was built
+  std::vector<Real> position_built_;  // positions when the list was built
   Real skin_ = 0, cutoff_ = 0;
   Domain domain_;
 };

@@ -20,78 +20,109 @@ template <class V>
   return select(d > half, d - period, select(d < -half, d + period, d));
 }
 
+// Pairs' separations from (x, y)-interleaved positions, and forces back to interleaved
+// storage. Lanes come out in an order of the transposes' choosing, the same for dx, dy and the
+// forces, and each pair's force is added in list order: a's, then b's, pair after pair.
+template <class V>
+struct Interleaved;
+
+template <>
+struct Interleaved<Vec2> {  // two pairs
+  static void separations(const Real* pos, const int* a, const int* b, Vec2& dx, Vec2& dy) {
+    const Vec2 d0 = simd::load<Vec2>(pos + 2 * b[0]) - simd::load<Vec2>(pos + 2 * a[0]);
+    const Vec2 d1 = simd::load<Vec2>(pos + 2 * b[1]) - simd::load<Vec2>(pos + 2 * a[1]);
+    dx = __builtin_shufflevector(d0, d1, 0, 2);
+    dy = __builtin_shufflevector(d0, d1, 1, 3);
+  }
+  static void add_forces(Real* force, const int* a, const int* b, Vec2 tx, Vec2 ty) {
+    add_pair(force, a[0], b[0], __builtin_shufflevector(tx, ty, 0, 2));
+    add_pair(force, a[1], b[1], __builtin_shufflevector(tx, ty, 1, 3));
+  }
+  [[gnu::always_inline]] static void add_pair(Real* force, int a, int b, Vec2 t) {
+    simd::store(force + 2 * a, simd::load<Vec2>(force + 2 * a) - t);
+    simd::store(force + 2 * b, simd::load<Vec2>(force + 2 * b) + t);
+  }
+};
+
+template <>
+struct Interleaved<Vec4> {  // four pairs; lanes of dx, dy hold pairs 0, 2, 1, 3
+  [[gnu::always_inline]] static Vec4 two(const Real* pos, int i, int j) {
+    return __builtin_shufflevector(simd::load<Vec2>(pos + 2 * i), simd::load<Vec2>(pos + 2 * j),
+                                   0, 1, 2, 3);
+  }
+  [[gnu::always_inline]] static void separations(const Real* pos, const int* a, const int* b,
+                                                 Vec4& dx, Vec4& dy) {
+    const Vec4 d01 = two(pos, b[0], b[1]) - two(pos, a[0], a[1]);  // dx0 dy0 dx1 dy1
+    const Vec4 d23 = two(pos, b[2], b[3]) - two(pos, a[2], a[3]);  // dx2 dy2 dx3 dy3
+    dx = __builtin_shufflevector(d01, d23, 0, 4, 2, 6);
+    dy = __builtin_shufflevector(d01, d23, 1, 5, 3, 7);
+  }
+  [[gnu::always_inline]] static void add_forces(Real* force, const int* a, const int* b, Vec4 tx,
+                                                Vec4 ty) {
+    const Vec4 t01 = __builtin_shufflevector(tx, ty, 0, 4, 2, 6);  // tx0 ty0 tx1 ty1
+    const Vec4 t23 = __builtin_shufflevector(tx, ty, 1, 5, 3, 7);  // tx2 ty2 tx3 ty3
+    Interleaved<Vec2>::add_pair(force, a[0], b[0], __builtin_shufflevector(t01, t01, 0, 1));
+    Interleaved<Vec2>::add_pair(force, a[1], b[1], __builtin_shufflevector(t01, t01, 2, 3));
+    Interleaved<Vec2>::add_pair(force, a[2], b[2], __builtin_shufflevector(t23, t23, 0, 1));
+    Interleaved<Vec2>::add_pair(force, a[3], b[3], __builtin_shufflevector(t23, t23, 2, 3));
+  }
+};
+
 template <class V, bool kPeriodicX, bool kPeriodicY, class Kernel>
 [[gnu::always_inline]] inline void pair_blocks(const Kernel& kernel, const Domain& domain,
-                                               const PairList& pairs, const Real* px,
-                                               const Real* py, Real* fx, Real* fy) {
+                                               const PairList& pairs, const Real* position,
+                                               Real* force) {
   constexpr int kW = simd::kLanes<V>;
   const V length = splat<V>(domain.length), width = splat<V>(domain.width);
   const V half_length = splat<V>(domain.length / 2), half_width = splat<V>(domain.width / 2);
   const V rc2 = splat<V>(kernel.rc2), zero = splat<V>(0);
-  const int* pa = pairs.a;
-  const int* pb = pairs.b;
   for (std::size_t p = 0; p < pairs.count; p += kW) {
-    V xa, ya, xb, yb;
-    for (int k = 0; k < kW; ++k) {
-      xa[k] = px[pa[p + k]];
-      ya[k] = py[pa[p + k]];
-      xb[k] = px[pb[p + k]];
-      yb[k] = py[pb[p + k]];
-    }
-    V dx = xb - xa, dy = yb - ya;
+    V dx, dy;
+    Interleaved<V>::separations(position, pairs.a + p, pairs.b + p, dx, dy);
     if constexpr (kPeriodicX) dx = minimum_image(dx, length, half_length);
     if constexpr (kPeriodicY) dy = minimum_image(dy, width, half_width);
     const V r2 = dx * dx + dy * dy;
     // Masked, not branched: about 40 % of list pairs lie in the skin, unpredictably. Those are
     // at r >= cutoff > 0, so evaluating the kernel there is harmless.
     const V f = select(r2 < rc2, kernel.force_over_r(r2), zero);
-    const V tx = f * dx, ty = f * dy;
-    for (int k = 0; k < kW; ++k) {
-      fx[pa[p + k]] -= tx[k];
-      fy[pa[p + k]] -= ty[k];
-      fx[pb[p + k]] += tx[k];
-      fy[pb[p + k]] += ty[k];
-    }
+    Interleaved<V>::add_forces(force, pairs.a + p, pairs.b + p, f * dx, f * dy);
   }
 }
 
 template <class V, class Kernel>
 [[gnu::always_inline]] inline void pair_blocks_any_edges(const Kernel& kernel,
                                                          const Domain& domain,
-                                                         const PairList& pairs, const Real* px,
-                                                         const Real* py, Real* fx, Real* fy) {
+                                                         const PairList& pairs,
+                                                         const Real* position, Real* force) {
   if (domain.periodic_x && domain.periodic_y)
-    pair_blocks<V, true, true>(kernel, domain, pairs, px, py, fx, fy);
+    pair_blocks<V, true, true>(kernel, domain, pairs, position, force);
   else if (domain.periodic_x)
-    pair_blocks<V, true, false>(kernel, domain, pairs, px, py, fx, fy);
+    pair_blocks<V, true, false>(kernel, domain, pairs, position, force);
   else if (domain.periodic_y)
-    pair_blocks<V, false, true>(kernel, domain, pairs, px, py, fx, fy);
+    pair_blocks<V, false, true>(kernel, domain, pairs, position, force);
   else
-    pair_blocks<V, false, false>(kernel, domain, pairs, px, py, fx, fy);
+    pair_blocks<V, false, false>(kernel, domain, pairs, position, force);
 }
 
 template <class V>
 [[gnu::always_inline]] inline void pair_blocks_any(const PairPotential& potential,
                                                    const Domain& domain, const PairList& pairs,
-                                                   const Real* px, const Real* py, Real* fx,
-                                                   Real* fy) {
+                                                   const Real* position, Real* force) {
   if (potential.kind == Potential::kLennardJones12_6)
-    pair_blocks_any_edges<V>(detail::kernel_12_6(potential), domain, pairs, px, py, fx, fy);
+    pair_blocks_any_edges<V>(detail::kernel_12_6(potential), domain, pairs, position, force);
   else
-    pair_blocks_any_edges<V>(detail::kernel_2_1(potential), domain, pairs, px, py, fx, fy);
+    pair_blocks_any_edges<V>(detail::kernel_2_1(potential), domain, pairs, position, force);
 }
 
 void pair_forces_baseline(const PairPotential& potential, const Domain& domain,
-                          const PairList& pairs, const Real* px, const Real* py, Real* fx,
-                          Real* fy) {
-  pair_blocks_any<Vec2>(potential, domain, pairs, px, py, fx, fy);
+                          const PairList& pairs, const Real* position, Real* force) {
+  pair_blocks_any<Vec2>(potential, domain, pairs, position, force);
 }
 
 [[gnu::target("avx2")]] void pair_forces_avx2(const PairPotential& potential,
                                               const Domain& domain, const PairList& pairs,
-                                              const Real* px, const Real* py, Real* fx,
-                                              Real* fy) {
-  pair_blocks_any<Vec4>(potential, domain, pairs, px, py, fx, fy);
+                                              const Real* position, Real* force) {
+  pair_blocks_any<Vec4>(potential, domain, pairs, position, force);
 }
 
 }  // namespace
@@ -99,21 +130,22 @@ void pair_forces_baseline(const PairPotential& potential, const Domain& domain,
 bool wide_simd_available() { return simd::wide_available(); }
 
 void accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
-                            const PairList& pairs, const Real* px, const Real* py, Real* fx,
-                            Real* fy, SimdPath path) {
+                            const PairList& pairs, const Real* position, Real* force,
+                            SimdPath path) {
   if (path == SimdPath::kAuto && wide_simd_available())
-    pair_forces_avx2(potential, domain, pairs, px, py, fx, fy);
+    pair_forces_avx2(potential, domain, pairs, position, force);
   else
-    pair_forces_baseline(potential, domain, pairs, px, py, fx, fy);
+    pair_forces_baseline(potential, domain, pairs, position, force);
 }
 
 Real pair_energy(const PairPotential& potential, const Domain& domain, const PairList& pairs,
-                 const Real* px, const Real* py) {
+                 const Real* position) {
   return detail::with_kernel(potential, [&](const auto& kernel) {
     Real energy = 0;
     for (std::size_t p = 0; p < pairs.count; ++p) {
-      Real dx = px[pairs.b[p]] - px[pairs.a[p]];
-      Real dy = py[pairs.b[p]] - py[pairs.a[p]];
+      const int a = pairs.a[p], b = pairs.b[p];
+      Real dx = position[2 * b] - position[2 * a];
+      Real dy = position[2 * b + 1] - position[2 * a + 1];
       if (domain.periodic_x) {
         if (dx > domain.length / 2) dx -= domain.length;
         else if (dx < -domain.length / 2) dx += domain.length;

@@ -24,16 +24,17 @@ struct PairList {
   std::size_t count = 0;   // a multiple of kPairBlock; padding pairs lie beyond the cutoff
 };
 
-// Adds to fx, fy the interaction force of every listed pair closer than the cutoff
-// (Eqs. 6-7, Newton's third law: -f on a, +f on b). Periodic directions use the minimum image;
-// the box must be at least three reaches of the list wide.
+// Adds to force the interaction force of every listed pair closer than the cutoff (Eqs. 6-7,
+// Newton's third law: -f on a, +f on b). position and force hold (x, y) interleaved: particle k
+// at [2k], [2k + 1]. Periodic directions use the minimum image; the box must be at least three
+// reaches of the list wide.
 void accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
-                            const PairList& pairs, const Real* px, const Real* py, Real* fx,
-                            Real* fy, SimdPath path = SimdPath::kAuto);
+                            const PairList& pairs, const Real* position, Real* force,
+                            SimdPath path = SimdPath::kAuto);
 
 // Sum of the pair energies (Eq. 6, as truncated) over the listed pairs closer than the cutoff.
 [[nodiscard]] Real pair_energy(const PairPotential& potential, const Domain& domain,
-                               const PairList& pairs, const Real* px, const Real* py);
+                               const PairList& pairs, const Real* position);
 
 // Whether SimdPath::kAuto takes a wider path than the baseline on this CPU.
 [[nodiscard]] bool wide_simd_available();
