@@ -99,7 +99,16 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       Run runs[5];  // not value-initialised: this runs once per cell
       runs[0] = {begin, end, 0, 0};  // the cell itself: b > a there
       int run_count = 1;
+      const bool interior = cy > 0 && cy + 1 < ncy_ && (cx + 1 < ncx_ || domain.periodic_x);
+      if (interior) {  // the common case: the two contiguous runs, directly
+        const Real shift_x = cx + 1 < ncx_ ? 0 : domain.length;
+        const int d = (cx + 1 < ncx_ ? c + ncy_ : cy) - 1;
+        runs[0].end = cell_start[c + 2];
+        runs[1] = {cell_start[d], cell_start[d + 3], shift_x, 0};
+        run_count = 2;
+      }
       for (const auto& offset : kShell) {
+        if (interior) break;
         int nx = cx + offset[0], ny = cy + offset[1];
         Real shift_x = 0, shift_y = 0;
         if (nx >= ncx_) {
