@@ -1,6 +1,8 @@
 // The sub-step passes of motion.hpp, written once per lane type (Real, 2 or 4 lanes).
 #include "engine/motion.hpp"
 
+#include <type_traits>
+
 #include "engine/simd.hpp"
 
 namespace rainslide::engine {
@@ -71,6 +73,29 @@ template <class T>
   max_a2 = select(max_a2 < a2, a2, max_a2);
 }
 
+template <class T, bool kFriction>
+[[gnu::always_inline]] inline void kick_summary_at(const MotionArrays& m, int i, Real mu_d,
+                                                   Real half_step, Real v2_threshold,
+                                                   T& max_v2, T& max_a2, KickSummary& sum) {
+  half_kick_at<T, kFriction>(m, i, mu_d, half_step);
+  bound_at<T>(m, i, max_v2, max_a2);
+  const T vx = at<T>(m.vx, i), vy = at<T>(m.vy, i);
+  const T v2 = vx * vx + vy * vy;
+  const T kinetic = 0.5 * (at<T>(m.dry_mass, i) + at<T>(m.water, i)) * v2;
+  const T speed = simd::lane_sqrt(v2);
+  const auto fast = v2 >= splat<T>(v2_threshold);
+  for (int k = 0; k < simd::kLanes<T>; ++k) {  // in id order, as finish_step would add them
+    if constexpr (simd::kLanes<T> == 1) {
+      sum.kinetic_energy += kinetic;
+      sum.speed_sum += speed;
+    } else {
+      sum.kinetic_energy += kinetic[k];
+      sum.speed_sum += speed[k];
+    }
+    sum.slow += !simd::lane_set(fast, k);
+  }
+}
+
 // fn.template operator()<T>(i) over the movers: vectors of V over 0..n-1 when ids is null
 // (then a scalar tail), one id at a time otherwise.
 template <class V, class Fn>
@@ -120,6 +145,38 @@ template <class V>
   return {v2, a2};
 }
 
+template <class V>
+[[gnu::always_inline]] inline KickSummary kick_summary_impl(const MotionArrays& m,
+                                                            MoverSet movers, Real mu_d,
+                                                            Real half_step, Real v2_threshold) {
+  KickSummary sum;
+  V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
+  Real v2 = 0, a2 = 0;
+  const auto run = [&](auto friction) __attribute__((always_inline)) {
+    constexpr bool kFriction = decltype(friction)::value;
+    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+      if constexpr (simd::kLanes<T> == 1)
+        kick_summary_at<Real, kFriction>(m, i, mu_d, half_step, v2_threshold, v2, a2, sum);
+      else
+        kick_summary_at<V, kFriction>(m, i, mu_d, half_step, v2_threshold, wide_v2, wide_a2, sum);
+    });
+  };
+  if (mu_d > 0) run(std::true_type{});
+  else run(std::false_type{});
+  for (int k = 0; k < simd::kLanes<V>; ++k) {
+    v2 = v2 < wide_v2[k] ? wide_v2[k] : v2;
+    a2 = a2 < wide_a2[k] ? wide_a2[k] : a2;
+  }
+  sum.bound = {v2, a2};
+  return sum;
+}
+
+[[gnu::target("avx2")]] KickSummary kick_summary_avx2(const MotionArrays& m, MoverSet movers,
+                                                      Real mu_d, Real half_step,
+                                                      Real v2_threshold) {
+  return kick_summary_impl<Vec4>(m, movers, mu_d, half_step, v2_threshold);
+}
+
 [[gnu::target("avx2")]] void half_kick_avx2(const MotionArrays& m, MoverSet movers, Real mu_d,
                                             Real half_step) {
   half_kick_impl<Vec4>(m, movers, mu_d, half_step);
@@ -147,6 +204,15 @@ int drift(const MotionArrays& arrays, MoverSet movers, Real step, Real length, R
   if (movers.ids == nullptr && simd::wide_available())
     return drift_avx2(arrays, movers, step, length, width, look_at_all, look);
   return drift_impl<Vec2>(arrays, movers, step, length, width, look_at_all, look);
+}
+
+KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
+                                    Real dynamic_friction, Real half_step,
+                                    Real velocity_threshold2) {
+  if (movers.ids == nullptr && simd::wide_available())
+    return kick_summary_avx2(arrays, movers, dynamic_friction, half_step, velocity_threshold2);
+  return kick_summary_impl<Vec2>(arrays, movers, dynamic_friction, half_step,
+                                 velocity_threshold2);
 }
 
 MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers) {

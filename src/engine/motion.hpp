@@ -48,4 +48,17 @@ struct MotionBound {
 };
 [[nodiscard]] MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers);
 
+// The second half kick of a sub-step with what follows it read off in the same pass: the bound
+// for the next sub-step, the movers' kinetic energy and summed speed (added in id order, as a
+// separate pass would), and how many are not faster than the stopping threshold.
+struct KickSummary {
+  MotionBound bound;
+  Real kinetic_energy = 0;  // [mass length^2/time^2] sum of (m + w) v^2 / 2
+  Real speed_sum = 0;       // [length/time] sum of |v|
+  int slow = 0;             // movers without |v|^2 >= velocity_threshold^2
+};
+[[nodiscard]] KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
+                                                  Real dynamic_friction, Real half_step,
+                                                  Real velocity_threshold2);
+
 }  // namespace rainslide::engine

@@ -166,6 +166,7 @@ void Simulation::ensure_grid() {
 
 // From scratch: the grid, every resting particle's rest force, then the moving contributions.
 void Simulation::rebuild_forces() {
+  summary_valid_ = false;
   const int n = particles_.size();
   grid_stale_ = true;
   ensure_grid();
@@ -332,7 +333,10 @@ void Simulation::rain_and_check(bool rain, bool check) {
   const Real* g_sin = g_sin_.data();
   const Real* g_cos = g_cos_.data();
   const std::uint64_t counter0 = static_cast<std::uint64_t>(rain_steps_) << 32;
-  if (rain) ++rain_steps_;
+  if (rain) {
+    ++rain_steps_;
+    summary_valid_ = false;  // masses change
+  }
   changed_.clear();
   Real water_sum = 0;
   for (int i = 0; i < n; ++i) {
@@ -385,7 +389,9 @@ void Simulation::step() {
 // |v| h + |a| h^2 / 2 <= d.
 Real Simulation::substep_limit() {
   // With the largest speed and acceleration of any mover the bound is conservative for all.
-  const MotionBound bound = motion_bound(motion_arrays(), mover_set());
+  // The last second half kick already read it off, unless something changed since.
+  const MotionBound bound =
+      summary_valid_ ? summary_.bound : motion_bound(motion_arrays(), mover_set());
   const Real max_v2 = bound.max_speed2, max_a2 = bound.max_acceleration2;
   const Real d = params_.max_displacement * derived_.sigma;
   const Real speed = std::sqrt(max_v2), accel = std::sqrt(max_a2);
@@ -421,7 +427,9 @@ void Simulation::integrate(Real duration) {
     kick(h / 2);
     drift(h);
     compute_forces();
-    kick(h / 2);
+    summary_ = half_kick_and_summarise(motion_arrays(), mover_set(), derived_.dynamic_friction,
+                                       h / 2, velocity_threshold2());
+    summary_valid_ = true;
     elapsed_in_step_ += h;
     update_status(all_perturbed_);
     remaining -= h;
@@ -471,6 +479,7 @@ void Simulation::drift(Real step) {
 }
 
 void Simulation::leave(int i) {
+  summary_valid_ = false;
   particles_.status[i] = ParticleStatus::kLeft;
   total_water_ -= particles_.water[i];
   mean_friction_factor_ = -1;
@@ -523,21 +532,25 @@ void Simulation::apply_boundaries(int i) {
 // static friction + cohesion hold them again; resting ones whose force changed may trigger
 // (Eq. 2). Then the rest forces around every particle that changed status are renewed.
 void Simulation::update_status(bool all_resting) {
-  const Real v2_threshold = params_.velocity_threshold * params_.velocity_threshold;
+  const Real v2_threshold = velocity_threshold2();
   // Triggers found by rain_and_check are already in changed_.
   const std::size_t already = changed_.size();
+  // The summary of the kick just made says whether anyone is slow enough to stop.
+  const bool maybe_slow = !summary_valid_ || summary_.slow > 0;
   if (already == 0) {
     Real* vx = particles_.vx.data();
     Real* vy = particles_.vy.data();
-    for_each_mover(movers_, particles_.size(), [&](int i) {
-      if (vx[i] * vx[i] + vy[i] * vy[i] >= v2_threshold) return;
-      const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-      const Real threshold = static_threshold(i, total_mass);
-      if (active_force_squared(i, total_mass) > threshold * threshold) return;
-      particles_.status[i] = ParticleStatus::kResting;
-      vx[i] = vy[i] = 0;
-      changed_.push_back(i);
-    });
+    if (maybe_slow) {
+      for_each_mover(movers_, particles_.size(), [&](int i) {
+        if (vx[i] * vx[i] + vy[i] * vy[i] >= v2_threshold) return;
+        const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
+        const Real threshold = static_threshold(i, total_mass);
+        if (active_force_squared(i, total_mass) > threshold * threshold) return;
+        particles_.status[i] = ParticleStatus::kResting;
+        vx[i] = vy[i] = 0;
+        changed_.push_back(i);
+      });
+    }
     const bool anyone_resting =
         static_cast<std::size_t>(particles_.size() - left_count_) > movers_.size();
     if (all_resting && anyone_resting) {
@@ -551,6 +564,7 @@ void Simulation::update_status(bool all_resting) {
     }
   }
   if (changed_.empty()) return;
+  summary_valid_ = false;
   // Movers: drop the stopped, add the triggered, keep ascending order.
   std::erase_if(movers_, [&](int i) { return particles_.status[i] != ParticleStatus::kMoving; });
   for (int i : changed_)
@@ -579,15 +593,20 @@ void Simulation::finish_step() {
   Observables& o = observables_;
   const int n = particles_.size();
   Real kinetic = 0, speed_sum = 0;
-  const Real* vx = particles_.vx.data();
-  const Real* vy = particles_.vy.data();
-  const Real* dry = particles_.dry_mass.data();
-  const Real* water = particles_.water.data();
-  for_each_mover(movers_, n, [&](int i) {
-    const Real v2 = vx[i] * vx[i] + vy[i] * vy[i];
-    kinetic += 0.5 * (dry[i] + water[i]) * v2;
-    speed_sum += std::sqrt(v2);
-  });
+  if (summary_valid_) {  // read off by the last half kick, with the same sums in the same order
+    kinetic = summary_.kinetic_energy;
+    speed_sum = summary_.speed_sum;
+  } else {
+    const Real* vx = particles_.vx.data();
+    const Real* vy = particles_.vy.data();
+    const Real* dry = particles_.dry_mass.data();
+    const Real* water = particles_.water.data();
+    for_each_mover(movers_, n, [&](int i) {
+      const Real v2 = vx[i] * vx[i] + vy[i] * vy[i];
+      kinetic += 0.5 * (dry[i] + water[i]) * v2;
+      speed_sum += std::sqrt(v2);
+    });
+  }
   if (mean_friction_factor_ < 0) {  // a particle changed surface cell or left
     Real factor_sum = 0;
     for (int i = 0; i < n; ++i)
@@ -623,6 +642,7 @@ void Simulation::finish_step() {
 }
 
 void Simulation::apply(const Command& command) {
+  summary_valid_ = false;
   if (const auto* set = std::get_if<SetParam>(&command)) {
     const ParamInfo* info = find_param(set->name);
     if (!info)

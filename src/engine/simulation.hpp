@@ -93,6 +93,9 @@ class Simulation {
   void kick(Real half_step);
   [[nodiscard]] MotionArrays motion_arrays();
   [[nodiscard]] MoverSet mover_set() const;
+  [[nodiscard]] Real velocity_threshold2() const {
+    return params_.velocity_threshold * params_.velocity_threshold;
+  }
   void drift(Real step);
   void compute_forces();
   void compute_forces_sparse();
@@ -142,6 +145,10 @@ class Simulation {
   Real mean_friction_factor_ = -1;    // over particles on the slope; < 0: to refresh
   int left_count_ = 0;
   bool forces_valid_ = false;
+  // What the last second half kick read off (motion.hpp), while nothing has changed since:
+  // no status change, no particle left, no rain, no command, no force rebuild.
+  KickSummary summary_;
+  bool summary_valid_ = false;
   bool failed_ = false;
 };
 
