@@ -1,13 +1,19 @@
 // Engine benchmark: particle-steps per second and bytes per particle, single thread.
 //   bench CASE N STEPS     CASE: sliding (everything slides), sim1 (Table 1 as it runs),
-//                          gas (2D WCA Lennard-Jones gas, for comparison with MD codes)
+//                          gas (2D WCA Lennard-Jones gas, for comparison with MD codes),
+//                          stream (the memory ceiling: a STREAM triad over 288 bytes per
+//                          particle, the footprint of the gas at N)
 // Prints one line per run: case N steps seconds particle_steps_per_s substeps bytes_per_particle
+// (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass)
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/rng.hpp"
 #include "engine/simulation.hpp"
@@ -90,20 +96,42 @@ engine::Simulation make_gas(int n) {
   return engine::Simulation(p, particles);
 }
 
+// a = b + s c over three arrays of 12 N doubles, STEPS times; the fastest pass counts.
+int stream(int n, long steps) {
+  const std::size_t m = 12 * static_cast<std::size_t>(n);
+  std::vector<double> a(m, 0), b(m, 1), c(m, 2);
+  double best = 1e300, total = 0;
+  for (long s = 0; s < steps; ++s) {
+    const auto start = std::chrono::steady_clock::now();
+    const double k = 1.0 + 1e-9 * static_cast<double>(s);
+    for (std::size_t i = 0; i < m; ++i) a[i] = b[i] + k * c[i];
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    best = std::min(best, seconds);
+    total += seconds;
+    std::swap(a, b);
+  }
+  volatile double sink = a[m / 2];  // keeps the loop
+  (void)sink;
+  std::printf("stream %d %ld %.4f %.4g\n", n, steps, total, 24.0 * static_cast<double>(m) / best);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: %s sliding|sim1|gas N STEPS\n", argv[0]);
+    std::fprintf(stderr, "usage: %s sliding|sim1|gas|stream N STEPS\n", argv[0]);
     return 2;
   }
   const std::string which = argv[1];
   const int n = std::atoi(argv[2]);
   const long steps = std::atol(argv[3]);
-  if (n < 1 || steps < 1 || (which != "sliding" && which != "sim1" && which != "gas")) {
-    std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|gas, N >= 1, STEPS >= 1)\n");
+  if (n < 1 || steps < 1 ||
+      (which != "sliding" && which != "sim1" && which != "gas" && which != "stream")) {
+    std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|gas|stream, N >= 1, STEPS >= 1)\n");
     return 2;
   }
+  if (which == "stream") return stream(n, steps);
   const long before = resident_kib();
   engine::Simulation sim = which == "sliding" ? make_sliding(n) : which == "sim1" ? make_sim1(n) : make_gas(n);
   sim.step();  // first step allocates the scratch buffers

@@ -1,11 +1,32 @@
 #!/usr/bin/env bash
 # Runs every benchmark case several times and prints the median line of each (one run, one table).
-#   bash bench/run.sh [BENCH_BINARY] [REPEATS]
+#   bash bench/run.sh [BENCH_BINARY] [REPEATS] [BASELINE_BENCH_BINARY]
+# With a baseline (e.g. the bench of an older commit) the two alternate run by run, and each case
+# also prints the baseline's median and the ratio of the medians: noise on a shared machine then
+# hits both alike.
 set -euo pipefail
 bench=${1:-build/release/bench/bench}
 repeats=${2:-5}
+baseline=${3:-}
+median() { sort -k5 -g | awk -v r="$repeats" 'NR == int((r + 1) / 2)'; }
 run_case() {  # case N steps
-  for _ in $(seq "$repeats"); do "$bench" "$@"; done | sort -k5 -g | awk -v r="$repeats" 'NR == int((r + 1) / 2)'
+  local ours theirs
+  ours=$(mktemp) theirs=$(mktemp)
+  for _ in $(seq "$repeats"); do
+    "$bench" "$@" >>"$ours"
+    if [ -n "$baseline" ]; then "$baseline" "$@" >>"$theirs"; fi
+  done
+  local line
+  line=$(median <"$ours")
+  echo "$line"
+  if [ -n "$baseline" ]; then
+    local base
+    base=$(median <"$theirs")
+    echo "  baseline: $base"
+    awk -v a="$(echo "$line" | awk '{ print $5 }')" -v b="$(echo "$base" | awk '{ print $5 }')" \
+      'BEGIN { printf "  ratio of medians: %.2f\n", a / b }'
+  fi
+  rm -f "$ours" "$theirs"
 }
 echo "# case N steps seconds particle_steps_per_s substeps bytes_per_particle (median of $repeats)"
 run_case gas 2500 4000
@@ -14,6 +35,12 @@ run_case sliding 2500 4000
 run_case sliding 250000 40
 run_case sim1 2500 300000
 run_case sim1 250000 3000
+# The memory ceiling at the gas's footprint: stream N steps seconds bytes_per_s (fastest pass).
+if [ -z "$baseline" ]; then
+  for n in 2500 250000; do
+    for _ in $(seq "$repeats"); do "$bench" stream "$n" 20; done | sort -k5 -g | tail -1
+  done
+fi
 # The headless app end to end: Sim 1 to t = 3000 on the rain clock, outputs included.
 app=${bench%/bench/bench}/src/app/rainslide
 if [ -x "$app" ]; then
