@@ -40,7 +40,7 @@ template <class T, bool kFriction>
 
 template <class T>
 [[gnu::always_inline]] inline int drift_at(const MotionArrays& m, int i, Real step, Real length,
-                                           Real width, bool look_at_all, unsigned char* look) {
+                                           Real width, bool look_at_all, int* look, int count) {
   const T nx = at<T>(m.x, i) + at<T>(m.vx, i) * step;
   const T ny = at<T>(m.y, i) + at<T>(m.vy, i) * step;
   store(m.x + i, nx);
@@ -51,11 +51,9 @@ template <class T>
                      (ny < splat<T>(width)) & (nx >= at<T>(m.box_x_lo, i)) &
                      (nx < at<T>(m.box_x_hi, i)) & (ny >= at<T>(m.box_y_lo, i)) &
                      (ny < at<T>(m.box_y_hi, i));
-  int count = 0;
-  for (int k = 0; k < simd::kLanes<T>; ++k) {
-    const bool flag = !simd::lane_set(stays, k) || look_at_all;
-    look[i + k] = static_cast<unsigned char>(flag);
-    count += flag;
+  for (int k = 0; k < simd::kLanes<T>; ++k) {  // branch-free compaction
+    look[count] = i + k;
+    count += !simd::lane_set(stays, k) || look_at_all;
   }
   return count;
 }
@@ -111,22 +109,20 @@ template <class V, class Fn>
 }
 
 template <class V>
-[[gnu::always_inline]] inline void half_kick_impl(const MotionArrays& m, MoverSet movers,
-                                                  Real mu_d, Real half_step) {
-  if (mu_d > 0)
-    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) { half_kick_at<T, true>(m, i, mu_d, half_step); });
-  else
-    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) { half_kick_at<T, false>(m, i, mu_d, half_step); });
-}
-
-template <class V>
-[[gnu::always_inline]] inline int drift_impl(const MotionArrays& m, MoverSet movers, Real step,
-                                             Real length, Real width, bool look_at_all,
-                                             unsigned char* look) {
+[[gnu::always_inline]] inline int kick_and_drift_impl(const MotionArrays& m, MoverSet movers,
+                                                      Real mu_d, Real half_step, Real step,
+                                                      Real length, Real width, bool look_at_all,
+                                                      int* look) {
   int count = 0;
-  over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
-    count += drift_at<T>(m, i, step, length, width, look_at_all, look);
-  });
+  const auto run = [&](auto friction) __attribute__((always_inline)) {
+    constexpr bool kFriction = decltype(friction)::value;
+    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+      half_kick_at<T, kFriction>(m, i, mu_d, half_step);
+      count = drift_at<T>(m, i, step, length, width, look_at_all, look, count);
+    });
+  };
+  if (mu_d > 0) run(std::true_type{});
+  else run(std::false_type{});
   return count;
 }
 
@@ -177,14 +173,12 @@ template <class V>
   return kick_summary_impl<Vec4>(m, movers, mu_d, half_step, v2_threshold);
 }
 
-[[gnu::target("avx2")]] void half_kick_avx2(const MotionArrays& m, MoverSet movers, Real mu_d,
-                                            Real half_step) {
-  half_kick_impl<Vec4>(m, movers, mu_d, half_step);
-}
-[[gnu::target("avx2")]] int drift_avx2(const MotionArrays& m, MoverSet movers, Real step,
-                                       Real length, Real width, bool look_at_all,
-                                       unsigned char* look) {
-  return drift_impl<Vec4>(m, movers, step, length, width, look_at_all, look);
+[[gnu::target("avx2")]] int kick_and_drift_avx2(const MotionArrays& m, MoverSet movers,
+                                                Real mu_d, Real half_step, Real step,
+                                                Real length, Real width, bool look_at_all,
+                                                int* look) {
+  return kick_and_drift_impl<Vec4>(m, movers, mu_d, half_step, step, length, width, look_at_all,
+                                   look);
 }
 [[gnu::target("avx2")]] MotionBound bound_avx2(const MotionArrays& m, MoverSet movers) {
   return bound_impl<Vec4>(m, movers);
@@ -192,18 +186,14 @@ template <class V>
 
 }  // namespace
 
-void half_kick(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction, Real half_step) {
+int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
+                   Real half_step, Real step, Real length, Real width, bool look_at_all,
+                   int* look) {
   if (movers.ids == nullptr && simd::wide_available())
-    half_kick_avx2(arrays, movers, dynamic_friction, half_step);
-  else
-    half_kick_impl<Vec2>(arrays, movers, dynamic_friction, half_step);
-}
-
-int drift(const MotionArrays& arrays, MoverSet movers, Real step, Real length, Real width,
-          bool look_at_all, unsigned char* look) {
-  if (movers.ids == nullptr && simd::wide_available())
-    return drift_avx2(arrays, movers, step, length, width, look_at_all, look);
-  return drift_impl<Vec2>(arrays, movers, step, length, width, look_at_all, look);
+    return kick_and_drift_avx2(arrays, movers, dynamic_friction, half_step, step, length, width,
+                               look_at_all, look);
+  return kick_and_drift_impl<Vec2>(arrays, movers, dynamic_friction, half_step, step, length,
+                                   width, look_at_all, look);
 }
 
 KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,

@@ -32,14 +32,14 @@ struct MoverSet {
   int count;
 };
 
-// v += (F^(a)/M - mu_d g cos(alpha) v_hat) half_step (Eqs. 10-12); friction stops a particle
-// rather than reversing it. dynamic_friction: mu_d before the local factor.
-void half_kick(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction, Real half_step);
-
-// r += v step (Eq. 13). Sets look[i] = 1 for the movers that left [0, length) x [0, width) or
-// their surface box (all of them when look_at_all), 0 for the others; returns how many were set.
-int drift(const MotionArrays& arrays, MoverSet movers, Real step, Real length, Real width,
-          bool look_at_all, unsigned char* look);
+// The first half of a velocity Verlet sub-step: v += (F^(a)/M - mu_d g cos(alpha) v_hat)
+// half_step (Eqs. 10-12; friction stops a particle rather than reversing it; dynamic_friction
+// is mu_d before the local factor), then r += v step (Eq. 13). Writes to look, ascending, the
+// movers that left [0, length) x [0, width) or their surface box (every mover when
+// look_at_all), and returns how many.
+int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
+                   Real half_step, Real step, Real length, Real width, bool look_at_all,
+                   int* look);
 
 // Largest |v|^2 and |F^(a)/M|^2 over the movers (0 if none), for the sub-step bound.
 struct MotionBound {

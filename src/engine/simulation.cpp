@@ -424,8 +424,7 @@ void Simulation::integrate(Real duration) {
       throw NumericalError(m.str());
     }
     // Velocity Verlet, Eqs. 13-14, with dynamic friction inside each half kick.
-    kick(h / 2);
-    drift(h);
+    kick_and_drift(h);
     compute_forces();
     summary_ = half_kick_and_summarise(motion_arrays(), mover_set(), derived_.dynamic_friction,
                                        h / 2, velocity_threshold2());
@@ -437,12 +436,6 @@ void Simulation::integrate(Real duration) {
   if (movers_.empty()) restore_perturbed();
   observables_.substeps = substeps;
   elapsed_in_step_ = 0;
-}
-
-// Half kick v += (F^(a)/M - mu_d g cos(alpha) v_hat) h/2 (Eqs. 10-12); friction stops the
-// particle rather than reversing it.
-void Simulation::kick(Real half_step) {
-  half_kick(motion_arrays(), mover_set(), derived_.dynamic_friction, half_step);
 }
 
 MotionArrays Simulation::motion_arrays() {
@@ -460,20 +453,20 @@ MoverSet Simulation::mover_set() const {
   return {count == n ? nullptr : movers_.data(), count};
 }
 
-void Simulation::drift(Real step) {
+// Eqs. 10-13: the half kick and the move, then a closer look at those that left the domain,
+// their surface cell or the toe's side, and at every mover while the linked cells are kept.
+void Simulation::kick_and_drift(Real h) {
   if (bulk_motion()) grid_stale_ = true;
-  // The move, then a closer look at those that left the domain, their surface cell or the
-  // toe's side, and at every mover while the linked cells are kept.
-  crossed_.resize(static_cast<std::size_t>(particles_.size()));
-  const int crossings = engine::drift(motion_arrays(), mover_set(), step, params_.slope_length,
-                                      params_.slope_width, !grid_stale_, crossed_.data());
-  if (crossings == 0) return;
+  look_.resize(static_cast<std::size_t>(particles_.size()) + 4);  // + lanes of the compaction
+  const int looks = engine::kick_and_drift(motion_arrays(), mover_set(), derived_.dynamic_friction,
+                                           h / 2, h, params_.slope_length, params_.slope_width,
+                                           !grid_stale_, look_.data());
   bool someone_left = false;
-  for_each_mover(movers_, particles_.size(), [&](int i) {
-    if (!crossed_[i]) return;
+  for (int k = 0; k < looks; ++k) {
+    const int i = look_[k];
     apply_boundaries(i);
     someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
-  });
+  }
   if (someone_left)
     std::erase_if(movers_, [&](int i) { return particles_.status[i] == ParticleStatus::kLeft; });
 }

@@ -90,13 +90,12 @@ class Simulation {
   void rain_and_check(bool rain, bool check);
   void integrate(Real duration);
   [[nodiscard]] Real substep_limit();
-  void kick(Real half_step);
   [[nodiscard]] MotionArrays motion_arrays();
   [[nodiscard]] MoverSet mover_set() const;
   [[nodiscard]] Real velocity_threshold2() const {
     return params_.velocity_threshold * params_.velocity_threshold;
   }
-  void drift(Real step);
+  void kick_and_drift(Real h);
   void compute_forces();
   void compute_forces_sparse();
   void recompute_rest_force(int i);
@@ -140,7 +139,7 @@ class Simulation {
   bool all_perturbed_ = false;
   bool grid_stale_ = true;            // grid_ needs a rebuild before its next use
   std::vector<int> changed_;          // status changes in the current sub-step
-  std::vector<unsigned char> crossed_;  // per particle: drift says it needs apply_boundaries
+  std::vector<int> look_;             // movers kick_and_drift says need apply_boundaries
   Real elapsed_in_step_ = 0;          // [time] sub-step time already integrated in this step
   Real mean_friction_factor_ = -1;    // over particles on the slope; < 0: to refresh
   int left_count_ = 0;
