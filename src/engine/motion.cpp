@@ -46,11 +46,12 @@ template <class T>
   store(m.x + i, nx);
   store(m.y + i, ny);
   const T zero = splat<T>(0);
-  // Non-short-circuit operators: the test stays branch-free.
-  const auto stays = (nx >= zero) & (nx < splat<T>(length)) & (ny >= zero) &
-                     (ny < splat<T>(width)) & (nx >= at<T>(m.box_x_lo, i)) &
-                     (nx < at<T>(m.box_x_hi, i)) & (ny >= at<T>(m.box_y_lo, i)) &
-                     (ny < at<T>(m.box_y_hi, i));
+  using simd::both;
+  const auto inside = both(both(nx >= zero, nx < splat<T>(length)),
+                           both(ny >= zero, ny < splat<T>(width)));
+  const auto same_box = both(both(nx >= at<T>(m.box_x_lo, i), nx < at<T>(m.box_x_hi, i)),
+                             both(ny >= at<T>(m.box_y_lo, i), ny < at<T>(m.box_y_hi, i)));
+  const auto stays = both(inside, same_box);
   for (int k = 0; k < simd::kLanes<T>; ++k) {  // branch-free compaction
     look[count] = i + k;
     count += !simd::lane_set(stays, k) || look_at_all;

@@ -58,9 +58,15 @@ template <class M, class V>
   return reinterpret_cast<V>((m & reinterpret_cast<M>(x)) | (~m & reinterpret_cast<M>(y)));
 }
 
+// Lane-wise "and" of comparison results; for vectors without branches.
+[[gnu::always_inline]] inline bool both(bool a, bool b) { return a && b; }
+template <class M>
+[[gnu::always_inline]] inline M both(M a, M b) {
+  return a & b;
+}
+
 // Whether lane k of a comparison result is set.
 [[gnu::always_inline]] inline bool lane_set(bool m, int) { return m; }
-[[gnu::always_inline]] inline bool lane_set(int m, int) { return m != 0; }
 template <class M>
 [[gnu::always_inline]] inline bool lane_set(M m, int k) {
   return m[k] != 0;
