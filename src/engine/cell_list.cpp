@@ -183,6 +183,7 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
     const Real x = particles.x[i], y = particles.y[i];
     position_[2 * k] = x;
     position_[2 * k + 1] = y;
+    force_[2 * k] = force_[2 * k + 1] = 0;  // here rather than in a pass of its own
     Real dx = x - position_built_[2 * k], dy = y - position_built_[2 * k + 1];
     if (domain.periodic_x) dx = std::min(std::abs(dx), domain.length - std::abs(dx));
     if (domain.periodic_y) dy = std::min(std::abs(dy), domain.width - std::abs(dy));
@@ -206,7 +207,6 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     cutoff_ = potential.cutoff;
     domain_ = domain;
   }
-  std::fill(force_.begin(), force_.end(), 0);
   const PairList pairs{pair_a_.data(), pair_b_.data(), pair_count_};
   accumulate_pair_forces(potential, domain, pairs, position_.data(), force_.data(), simd_path_);
   const Real energy = want_energy ? pair_energy(potential, domain, pairs, position_.data()) : 0;
