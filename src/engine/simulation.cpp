@@ -607,7 +607,6 @@ void Simulation::finish_step() {
     const int on_slope = n - left_count_;
     mean_friction_factor_ = on_slope > 0 ? factor_sum / on_slope : 1;
   }
-
   o.on_slope = n - left_count_;
   if (!std::isfinite(kinetic)) {
     failed_ = true;
