@@ -168,6 +168,7 @@ template <class V>
   return sum;
 }
 
+#if RAINSLIDE_AVX2
 [[gnu::target("avx2")]] KickSummary kick_summary_avx2(const MotionArrays& m, MoverSet movers,
                                                       Real mu_d, Real half_step,
                                                       Real v2_threshold) {
@@ -181,18 +182,22 @@ template <class V>
   return kick_and_drift_impl<Vec4>(m, movers, mu_d, half_step, step, length, width, look_at_all,
                                    look);
 }
+
 [[gnu::target("avx2")]] MotionBound bound_avx2(const MotionArrays& m, MoverSet movers) {
   return bound_impl<Vec4>(m, movers);
 }
+#endif
 
 }  // namespace
 
 int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
                    Real half_step, Real step, Real length, Real width, bool look_at_all,
                    int* look) {
+#if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available())
     return kick_and_drift_avx2(arrays, movers, dynamic_friction, half_step, step, length, width,
                                look_at_all, look);
+#endif
   return kick_and_drift_impl<Vec2>(arrays, movers, dynamic_friction, half_step, step, length,
                                    width, look_at_all, look);
 }
@@ -200,14 +205,18 @@ int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_fri
 KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
                                     Real dynamic_friction, Real half_step,
                                     Real velocity_threshold2) {
+#if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available())
     return kick_summary_avx2(arrays, movers, dynamic_friction, half_step, velocity_threshold2);
+#endif
   return kick_summary_impl<Vec2>(arrays, movers, dynamic_friction, half_step,
                                  velocity_threshold2);
 }
 
 MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers) {
+#if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available()) return bound_avx2(arrays, movers);
+#endif
   return bound_impl<Vec2>(arrays, movers);
 }
 

@@ -119,11 +119,13 @@ void pair_forces_baseline(const PairPotential& potential, const Domain& domain,
   pair_blocks_any<Vec2>(potential, domain, pairs, position, force);
 }
 
+#if RAINSLIDE_AVX2
 [[gnu::target("avx2")]] void pair_forces_avx2(const PairPotential& potential,
                                               const Domain& domain, const PairList& pairs,
                                               const Real* position, Real* force) {
   pair_blocks_any<Vec4>(potential, domain, pairs, position, force);
 }
+#endif
 
 }  // namespace
 
@@ -132,10 +134,14 @@ bool wide_simd_available() { return simd::wide_available(); }
 void accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
                             const PairList& pairs, const Real* position, Real* force,
                             SimdPath path) {
-  if (path == SimdPath::kAuto && wide_simd_available())
+#if RAINSLIDE_AVX2
+  if (path == SimdPath::kAuto && wide_simd_available()) {
     pair_forces_avx2(potential, domain, pairs, position, force);
-  else
-    pair_forces_baseline(potential, domain, pairs, position, force);
+    return;
+  }
+#endif
+  (void)path;
+  pair_forces_baseline(potential, domain, pairs, position, force);
 }
 
 Real pair_energy(const PairPotential& potential, const Domain& domain, const PairList& pairs,

@@ -17,15 +17,27 @@
 namespace rainslide::engine::simd {
 
 using Vec2 = double __attribute__((vector_size(16)));  // SSE2, every x86-64 CPU
-using Vec4 = double __attribute__((vector_size(32)));  // AVX2, behind a CPU check
+using Vec4 = double __attribute__((vector_size(32)));  // AVX2, behind a CPU check (x86)
 
 template <class T>
 constexpr int kLanes = std::is_floating_point_v<T> ? 1 : static_cast<int>(sizeof(T) / sizeof(Real));
 
+// The AVX2 paths exist on x86 only (elsewhere, or with -DRAINSLIDE_NO_AVX2, the 2-lane code
+// runs alone: GCC maps it to NEON on ARM).
+#if (defined(__x86_64__) || defined(__i386__)) && !defined(RAINSLIDE_NO_AVX2)
+#define RAINSLIDE_AVX2 1
+#else
+#define RAINSLIDE_AVX2 0
+#endif
+
 // Whether this CPU runs the AVX2 functions.
 [[nodiscard]] inline bool wide_available() {
+#if RAINSLIDE_AVX2
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") != 0;
+#else
+  return false;
+#endif
 }
 
 template <class T>
