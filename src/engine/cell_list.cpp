@@ -79,7 +79,7 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   constexpr int kShell[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
   const Real reach2 = reach * reach;
   const int n = static_cast<int>(order_.size());
-  // Flat pairs (a, b) in gathered indices, grouped by a.
+  // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
   if (pair_b_.size() < static_cast<std::size_t>(4 * n)) {
     pair_a_.resize(static_cast<std::size_t>(4 * n));
     pair_b_.resize(static_cast<std::size_t>(4 * n));
@@ -148,8 +148,8 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
           // Branch-free compaction: write every candidate, keep those within reach.
           for (int b = k == 0 ? a + 1 : run.begin; b < run.end; ++b) {
             const Real dx = position[2 * b] + sx, dy = position[2 * b + 1] + sy;
-            out_a[count] = a;
-            out_b[count] = b;
+            out_a[count] = 2 * a;
+            out_b[count] = 2 * b;
             count += dx * dx + dy * dy < reach2;
           }
         }
@@ -162,8 +162,8 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   }
   // Pad to whole blocks with the sentinel pair.
   while (count % kPairBlock != 0) {
-    pair_a_[count] = n;
-    pair_b_[count] = n + 1;
+    pair_a_[count] = 2 * n;
+    pair_b_[count] = 2 * (n + 1);
     ++count;
   }
   pair_count_ = count;

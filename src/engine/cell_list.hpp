@@ -36,6 +36,7 @@ class CellList {
   std::vector<Real> position_, force_;
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
   std::vector<int> pair_a_, pair_b_;  // Verlet list: pairs within reach, grouped by a, padded
+                                      // (offsets 2k into position_, see PairList)
   std::size_t pair_count_ = 0;        // pairs in use, a multiple of kPairBlock
   SimdPath simd_path_ = SimdPath::kAuto;
   std::vector<Real> position_built_;  // positions when the list was built

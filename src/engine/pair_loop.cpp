@@ -29,8 +29,8 @@ struct Interleaved;
 template <>
 struct Interleaved<Vec2> {  // two pairs
   static void separations(const Real* pos, const int* a, const int* b, Vec2& dx, Vec2& dy) {
-    const Vec2 d0 = simd::load<Vec2>(pos + 2 * b[0]) - simd::load<Vec2>(pos + 2 * a[0]);
-    const Vec2 d1 = simd::load<Vec2>(pos + 2 * b[1]) - simd::load<Vec2>(pos + 2 * a[1]);
+    const Vec2 d0 = simd::load<Vec2>(pos + b[0]) - simd::load<Vec2>(pos + a[0]);
+    const Vec2 d1 = simd::load<Vec2>(pos + b[1]) - simd::load<Vec2>(pos + a[1]);
     dx = __builtin_shufflevector(d0, d1, 0, 2);
     dy = __builtin_shufflevector(d0, d1, 1, 3);
   }
@@ -39,15 +39,15 @@ struct Interleaved<Vec2> {  // two pairs
     add_pair(force, a[1], b[1], __builtin_shufflevector(tx, ty, 1, 3));
   }
   [[gnu::always_inline]] static void add_pair(Real* force, int a, int b, Vec2 t) {
-    simd::store(force + 2 * a, simd::load<Vec2>(force + 2 * a) - t);
-    simd::store(force + 2 * b, simd::load<Vec2>(force + 2 * b) + t);
+    simd::store(force + a, simd::load<Vec2>(force + a) - t);
+    simd::store(force + b, simd::load<Vec2>(force + b) + t);
   }
 };
 
 template <>
 struct Interleaved<Vec4> {  // four pairs; lanes of dx, dy hold pairs 0, 2, 1, 3
   [[gnu::always_inline]] static Vec4 two(const Real* pos, int i, int j) {
-    return __builtin_shufflevector(simd::load<Vec2>(pos + 2 * i), simd::load<Vec2>(pos + 2 * j),
+    return __builtin_shufflevector(simd::load<Vec2>(pos + i), simd::load<Vec2>(pos + j),
                                    0, 1, 2, 3);
   }
   [[gnu::always_inline]] static void separations(const Real* pos, const int* a, const int* b,
@@ -76,7 +76,8 @@ template <class V, bool kPeriodicX, bool kPeriodicY, class Kernel>
   const V length = splat<V>(domain.length), width = splat<V>(domain.width);
   const V half_length = splat<V>(domain.length / 2), half_width = splat<V>(domain.width / 2);
   const V rc2 = splat<V>(kernel.rc2), zero = splat<V>(0);
-  for (std::size_t p = 0; p < pairs.count; p += kW) {
+  const std::size_t count = pairs.count;  // a local: the force stores could alias it
+  for (std::size_t p = 0; p < count; p += kW) {
     V dx, dy;
     Interleaved<V>::separations(position, pairs.a + p, pairs.b + p, dx, dy);
     if constexpr (kPeriodicX) dx = minimum_image(dx, length, half_length);
@@ -150,8 +151,8 @@ Real pair_energy(const PairPotential& potential, const Domain& domain, const Pai
     Real energy = 0;
     for (std::size_t p = 0; p < pairs.count; ++p) {
       const int a = pairs.a[p], b = pairs.b[p];
-      Real dx = position[2 * b] - position[2 * a];
-      Real dy = position[2 * b + 1] - position[2 * a + 1];
+      Real dx = position[b] - position[a];
+      Real dy = position[b + 1] - position[a + 1];
       if (domain.periodic_x) {
         if (dx > domain.length / 2) dx -= domain.length;
         else if (dx < -domain.length / 2) dx += domain.length;

@@ -19,7 +19,9 @@ enum class SimdPath {
 };
 
 struct PairList {
-  const int* a = nullptr;  // pair p is (a[p], b[p]), indices into the position arrays
+  // Pair p is the particles at a[p], b[p]: offsets into the interleaved arrays, 2 x the
+  // particle's index (stored doubled so the loop does no index arithmetic).
+  const int* a = nullptr;
   const int* b = nullptr;
   std::size_t count = 0;   // a multiple of kPairBlock; padding pairs lie beyond the cutoff
 };
