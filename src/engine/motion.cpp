@@ -110,10 +110,11 @@ template <class V, class Fn>
 }
 
 template <class V>
-[[gnu::always_inline]] inline int kick_and_drift_impl(const MotionArrays& m, MoverSet movers,
-                                                      Real mu_d, Real half_step, Real step,
-                                                      Real length, Real width, bool look_at_all,
-                                                      int* look) {
+[[gnu::always_inline]] inline int kick_and_drift_impl(const MotionArrays& arrays,
+                                                      MoverSet movers, Real mu_d, Real half_step,
+                                                      Real step, Real length, Real width,
+                                                      bool look_at_all, int* look) {
+  const MotionArrays m = arrays;  // a local copy: the stores cannot alias its pointers
   int count = 0;
   const auto run = [&](auto friction) __attribute__((always_inline)) {
     constexpr bool kFriction = decltype(friction)::value;
@@ -128,7 +129,9 @@ template <class V>
 }
 
 template <class V>
-[[gnu::always_inline]] inline MotionBound bound_impl(const MotionArrays& m, MoverSet movers) {
+[[gnu::always_inline]] inline MotionBound bound_impl(const MotionArrays& arrays,
+                                                     MoverSet movers) {
+  const MotionArrays m = arrays;
   V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
   Real v2 = 0, a2 = 0;
   over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
@@ -143,9 +146,10 @@ template <class V>
 }
 
 template <class V>
-[[gnu::always_inline]] inline KickSummary kick_summary_impl(const MotionArrays& m,
+[[gnu::always_inline]] inline KickSummary kick_summary_impl(const MotionArrays& arrays,
                                                             MoverSet movers, Real mu_d,
                                                             Real half_step, Real v2_threshold) {
+  const MotionArrays m = arrays;  // a local copy: the stores cannot alias its pointers
   KickSummary sum;
   V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
   Real v2 = 0, a2 = 0;

@@ -76,17 +76,20 @@ template <class V, bool kPeriodicX, bool kPeriodicY, class Kernel>
   const V length = splat<V>(domain.length), width = splat<V>(domain.width);
   const V half_length = splat<V>(domain.length / 2), half_width = splat<V>(domain.width / 2);
   const V rc2 = splat<V>(kernel.rc2), zero = splat<V>(0);
-  const std::size_t count = pairs.count;  // a local: the force stores could alias it
+  // Locals: the force stores could alias the list's fields.
+  const int* pair_a = pairs.a;
+  const int* pair_b = pairs.b;
+  const std::size_t count = pairs.count;
   for (std::size_t p = 0; p < count; p += kW) {
     V dx, dy;
-    Interleaved<V>::separations(position, pairs.a + p, pairs.b + p, dx, dy);
+    Interleaved<V>::separations(position, pair_a + p, pair_b + p, dx, dy);
     if constexpr (kPeriodicX) dx = minimum_image(dx, length, half_length);
     if constexpr (kPeriodicY) dy = minimum_image(dy, width, half_width);
     const V r2 = dx * dx + dy * dy;
     // Masked, not branched: about 40 % of list pairs lie in the skin, unpredictably. Those are
     // at r >= cutoff > 0, so evaluating the kernel there is harmless.
     const V f = select(r2 < rc2, kernel.force_over_r(r2), zero);
-    Interleaved<V>::add_forces(force, pairs.a + p, pairs.b + p, f * dx, f * dy);
+    Interleaved<V>::add_forces(force, pair_a + p, pair_b + p, f * dx, f * dy);
   }
 }
 
