@@ -177,16 +177,27 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
       domain.periodic_y != domain_.periodic_y)
     return false;
   const Real limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    const int i = order_[k];
-    if (particles.status[i] == ParticleStatus::kLeft) return false;
-    const Real x = particles.x[i], y = particles.y[i];
-    position_[2 * k] = x;
-    position_[2 * k + 1] = y;
-    force_[2 * k] = force_[2 * k + 1] = 0;  // here rather than in a pass of its own
-    Real dx = x - position_built_[2 * k], dy = y - position_built_[2 * k + 1];
-    if (domain.periodic_x) dx = std::min(std::abs(dx), domain.length - std::abs(dx));
-    if (domain.periodic_y) dy = std::min(std::abs(dy), domain.width - std::abs(dy));
+  // Raw pointers in locals: the stores could otherwise alias the vectors' own fields.
+  const std::size_t n = order_.size();
+  const int* order = order_.data();
+  const ParticleStatus* status = particles.status.data();
+  const Real* px = particles.x.data();
+  const Real* py = particles.y.data();
+  const Real* built = position_built_.data();
+  Real* position = position_.data();
+  Real* force = force_.data();
+  const bool periodic_x = domain.periodic_x, periodic_y = domain.periodic_y;
+  const Real length = domain.length, width = domain.width;
+  for (std::size_t k = 0; k < n; ++k) {
+    const int i = order[k];
+    if (status[i] == ParticleStatus::kLeft) return false;
+    const Real x = px[i], y = py[i];
+    position[2 * k] = x;
+    position[2 * k + 1] = y;
+    force[2 * k] = force[2 * k + 1] = 0;  // here rather than in a pass of its own
+    Real dx = x - built[2 * k], dy = y - built[2 * k + 1];
+    if (periodic_x) dx = std::min(std::abs(dx), length - std::abs(dx));
+    if (periodic_y) dy = std::min(std::abs(dy), width - std::abs(dy));
     if (dx * dx + dy * dy > limit2) return false;
   }
   return true;
@@ -214,9 +225,13 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     particles.fx.setZero();
     particles.fy.setZero();
   }
+  const int* order = order_.data();
+  const Real* force = force_.data();
+  Real* fx = particles.fx.data();
+  Real* fy = particles.fy.data();
   for (std::size_t k = 0; k < order_.size(); ++k) {
-    particles.fx[order_[k]] = force_[2 * k];
-    particles.fy[order_[k]] = force_[2 * k + 1];
+    fx[order[k]] = force[2 * k];
+    fy[order[k]] = force[2 * k + 1];
   }
   return energy;
 }
