@@ -39,17 +39,25 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   cell_start_.assign(static_cast<std::size_t>(ncell) + 1, 0);
   cell_of_.resize(static_cast<std::size_t>(n));
   const Real inv_x = 1 / cell_x_, inv_y = 1 / cell_y_;
+  // Locals: the int stores below could otherwise alias ncx_ and ncy_.
+  const int ncx = ncx_, ncy = ncy_;
+  const ParticleStatus* status = particles.status.data();
+  const Real* px = particles.x.data();
+  const Real* py = particles.y.data();
+  int* cell_of = cell_of_.data();
+  int* count = cell_start_.data() + 1;
   int active = 0;
   for (int i = 0; i < n; ++i) {
-    if (particles.status[i] == ParticleStatus::kLeft) {
-      cell_of_[i] = -1;
+    if (status[i] == ParticleStatus::kLeft) {
+      cell_of[i] = -1;
       continue;
     }
-    const int cx = std::clamp(static_cast<int>(std::floor(particles.x[i] * inv_x)), 0, ncx_ - 1);
-    const int cy = std::clamp(static_cast<int>(std::floor(particles.y[i] * inv_y)), 0, ncy_ - 1);
-    const int c = cx * ncy_ + cy;
-    cell_of_[i] = c;
-    ++cell_start_[c + 1];
+    // Truncation, not floor: they differ only below 0, where the clamp gives 0 either way.
+    const int cx = std::clamp(static_cast<int>(px[i] * inv_x), 0, ncx - 1);
+    const int cy = std::clamp(static_cast<int>(py[i] * inv_y), 0, ncy - 1);
+    const int c = cx * ncy + cy;
+    cell_of[i] = c;
+    ++count[c];
     ++active;
   }
   for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
@@ -60,14 +68,17 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   position_[2 * order_.size()] = -kSentinelDistance;
   position_[2 * order_.size() + 2] = kSentinelDistance;
   force_.assign(slots, 0);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  int* fill = fill_.data();
+  int* order = order_.data();
+  Real* position = position_.data();
   for (int i = 0; i < n; ++i) {
-    const int c = cell_of_[i];
+    const int c = cell_of[i];
     if (c < 0) continue;
     const int k = fill[c]++;
-    order_[k] = i;
-    position_[2 * k] = particles.x[i];
-    position_[2 * k + 1] = particles.y[i];
+    order[k] = i;
+    position[2 * k] = px[i];
+    position[2 * k + 1] = py[i];
   }
 }
 

@@ -35,6 +35,7 @@ class CellList {
   // padding pairs' ends).
   std::vector<Real> position_, force_;
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
+  std::vector<int> fill_;          // scratch of build()
   std::vector<int> pair_a_, pair_b_;  // Verlet list: pairs within reach, grouped by a, padded
                                       // (offsets 2k into position_, see PairList)
   std::size_t pair_count_ = 0;        // pairs in use, a multiple of kPairBlock
