@@ -89,6 +89,7 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   // (1, 0), (1, 1) follow each other, so most cells scan two contiguous runs, not five.
   constexpr int kShell[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
   const Real reach2 = reach * reach;
+  const int ncx = ncx_, ncy = ncy_;  // locals: the int stores below could alias the members
   const int n = static_cast<int>(order_.size());
   // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
   if (pair_b_.size() < static_cast<std::size_t>(4 * n)) {
@@ -102,18 +103,18 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
     int begin, end;
     Real shift_x, shift_y;
   };
-  for (int cx = 0; cx < ncx_; ++cx) {
-    for (int cy = 0; cy < ncy_; ++cy) {
-      const int c = cx * ncy_ + cy;
+  for (int cx = 0; cx < ncx; ++cx) {
+    for (int cy = 0; cy < ncy; ++cy) {
+      const int c = cx * ncy + cy;
       const int begin = cell_start[c], end = cell_start[c + 1];
       if (begin == end) continue;
       Run runs[5];  // not value-initialised: this runs once per cell
       runs[0] = {begin, end, 0, 0};  // the cell itself: b > a there
       int run_count = 1;
-      const bool interior = cy > 0 && cy + 1 < ncy_ && (cx + 1 < ncx_ || domain.periodic_x);
+      const bool interior = cy > 0 && cy + 1 < ncy && (cx + 1 < ncx || domain.periodic_x);
       if (interior) {  // the common case: the two contiguous runs, directly
-        const Real shift_x = cx + 1 < ncx_ ? 0 : domain.length;
-        const int d = (cx + 1 < ncx_ ? c + ncy_ : cy) - 1;
+        const Real shift_x = cx + 1 < ncx ? 0 : domain.length;
+        const int d = (cx + 1 < ncx ? c + ncy : cy) - 1;
         runs[0].end = cell_start[c + 2];
         runs[1] = {cell_start[d], cell_start[d + 3], shift_x, 0};
         run_count = 2;
@@ -122,17 +123,17 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
         if (interior) break;
         int nx = cx + offset[0], ny = cy + offset[1];
         Real shift_x = 0, shift_y = 0;
-        if (nx >= ncx_) {
+        if (nx >= ncx) {
           if (!domain.periodic_x) continue;
-          nx -= ncx_;
+          nx -= ncx;
           shift_x = domain.length;
         }
-        if (ny < 0 || ny >= ncy_) {
+        if (ny < 0 || ny >= ncy) {
           if (!domain.periodic_y) continue;
           shift_y = ny < 0 ? -domain.width : domain.width;
-          ny = ny < 0 ? ny + ncy_ : ny - ncy_;
+          ny = ny < 0 ? ny + ncy : ny - ncy;
         }
-        const int d = nx * ncy_ + ny;
+        const int d = nx * ncy + ny;
         Run& last = runs[run_count - 1];
         if (cell_start[d] == last.end && shift_x == last.shift_x && shift_y == last.shift_y)
           last.end = cell_start[d + 1];
