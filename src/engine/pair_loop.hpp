@@ -15,7 +15,7 @@ inline constexpr int kPairBlock = 4;
 
 enum class SimdPath {
   kAuto,      // the widest this CPU supports
-  kBaseline,  // SSE2, every x86-64 CPU
+  kBaseline,  // 2 lanes: SSE2 on every x86-64 CPU (NEON on ARM)
 };
 
 struct PairList {

@@ -16,7 +16,7 @@
 
 namespace rainslide::engine::simd {
 
-using Vec2 = double __attribute__((vector_size(16)));  // SSE2, every x86-64 CPU
+using Vec2 = double __attribute__((vector_size(16)));  // SSE2 on every x86-64, NEON on ARM
 using Vec4 = double __attribute__((vector_size(32)));  // AVX2, behind a CPU check (x86)
 
 template <class T>
