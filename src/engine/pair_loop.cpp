@@ -28,13 +28,15 @@ struct Interleaved;
 
 template <>
 struct Interleaved<Vec2> {  // two pairs
-  static void separations(const Real* pos, const int* a, const int* b, Vec2& dx, Vec2& dy) {
+  [[gnu::always_inline]] static void separations(const Real* pos, const int* a, const int* b,
+                                                 Vec2& dx, Vec2& dy) {
     const Vec2 d0 = simd::load<Vec2>(pos + b[0]) - simd::load<Vec2>(pos + a[0]);
     const Vec2 d1 = simd::load<Vec2>(pos + b[1]) - simd::load<Vec2>(pos + a[1]);
     dx = __builtin_shufflevector(d0, d1, 0, 2);
     dy = __builtin_shufflevector(d0, d1, 1, 3);
   }
-  static void add_forces(Real* force, const int* a, const int* b, Vec2 tx, Vec2 ty) {
+  [[gnu::always_inline]] static void add_forces(Real* force, const int* a, const int* b, Vec2 tx,
+                                                Vec2 ty) {
     add_pair(force, a[0], b[0], __builtin_shufflevector(tx, ty, 0, 2));
     add_pair(force, a[1], b[1], __builtin_shufflevector(tx, ty, 1, 3));
   }
