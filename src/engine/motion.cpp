@@ -24,7 +24,7 @@ template <class T>
 template <class T, bool kFriction>
 [[gnu::always_inline]] inline void half_kick_at(const MotionArrays& m, int i, Real mu_d,
                                                 Real half_step) {
-  const T inverse_mass = 1.0 / (at<T>(m.dry_mass, i) + at<T>(m.water, i));
+  const T inverse_mass = at<T>(m.inverse_mass, i);
   T ux = at<T>(m.vx, i) + (at<T>(m.g_sin, i) + at<T>(m.fx, i) * inverse_mass) * half_step;
   T uy = at<T>(m.vy, i) + at<T>(m.fy, i) * inverse_mass * half_step;
   if constexpr (kFriction) {
@@ -52,6 +52,7 @@ template <class T>
   const auto same_box = both(both(nx >= at<T>(m.box_x_lo, i), nx < at<T>(m.box_x_hi, i)),
                              both(ny >= at<T>(m.box_y_lo, i), ny < at<T>(m.box_y_hi, i)));
   const auto stays = both(inside, same_box);
+  if (!look_at_all && simd::all_set(stays)) return count;  // nearly always, in a gas
   for (int k = 0; k < simd::kLanes<T>; ++k) {  // branch-free compaction
     look[count] = i + k;
     count += !simd::lane_set(stays, k) || look_at_all;
@@ -62,51 +63,68 @@ template <class T>
 template <class T>
 [[gnu::always_inline]] inline void bound_at(const MotionArrays& m, int i, T& max_v2, T& max_a2) {
   const T vx = at<T>(m.vx, i), vy = at<T>(m.vy, i);
-  const T total_mass = at<T>(m.dry_mass, i) + at<T>(m.water, i);
-  const T ax = total_mass * at<T>(m.g_sin, i) + at<T>(m.fx, i);  // F^(a), Eqs. 3-4
-  const T ay = at<T>(m.fy, i);
+  const T inverse_mass = at<T>(m.inverse_mass, i);
+  const T ax = at<T>(m.g_sin, i) + at<T>(m.fx, i) * inverse_mass;  // F^(a) / M, Eqs. 3-4
+  const T ay = at<T>(m.fy, i) * inverse_mass;
   const T v2 = vx * vx + vy * vy;
-  const T a2 = (ax * ax + ay * ay) / (total_mass * total_mass);
+  const T a2 = ax * ax + ay * ay;
   // As std::max(max, value): a NaN value never replaces the running maximum.
   max_v2 = select(max_v2 < v2, v2, max_v2);
   max_a2 = select(max_a2 < a2, a2, max_a2);
 }
 
-template <class T, bool kFriction>
-[[gnu::always_inline]] inline void kick_summary_at(const MotionArrays& m, int i, Real mu_d,
+// The sums' accumulators of one pass: lanes k mod 4 of LaneSums as one 4-lane vector, or (SSE2)
+// as two 2-lane vectors for lanes 0-1 and 2-3; scalars (the tail, listed movers) go straight
+// into the LaneSums after the vectors are folded in, so each partial keeps its order.
+template <class V>
+struct SumLanes {
+  static constexpr int kHalves = simd::kLanes<V> == 4 ? 1 : 2;
+  V kinetic[kHalves], speed[kHalves];
+  SumLanes() {
+    for (int h = 0; h < kHalves; ++h) kinetic[h] = speed[h] = splat<V>(0);
+  }
+  [[gnu::always_inline]] void add(int k, V kinetic_k, V speed_k) {
+    const int h = kHalves == 1 ? 0 : (k >> 1) & 1;
+    kinetic[h] += kinetic_k;
+    speed[h] += speed_k;
+  }
+  void fold_into(LaneSums& kinetic_sums, LaneSums& speed_sums) const {
+    for (int h = 0; h < kHalves; ++h) {
+      for (int l = 0; l < simd::kLanes<V>; ++l) {
+        kinetic_sums.part[h * 2 + l] += kinetic[h][l];
+        speed_sums.part[h * 2 + l] += speed[h][l];
+      }
+    }
+  }
+};
+
+template <class T, bool kFriction, class Sums>
+[[gnu::always_inline]] inline void kick_summary_at(const MotionArrays& m, int i, int k, Real mu_d,
                                                    Real half_step, Real v2_threshold,
-                                                   T& max_v2, T& max_a2, KickSummary& sum) {
+                                                   T& max_v2, T& max_a2, Sums& sums, int& slow) {
   half_kick_at<T, kFriction>(m, i, mu_d, half_step);
   bound_at<T>(m, i, max_v2, max_a2);
   const T vx = at<T>(m.vx, i), vy = at<T>(m.vy, i);
   const T v2 = vx * vx + vy * vy;
-  const T kinetic = 0.5 * (at<T>(m.dry_mass, i) + at<T>(m.water, i)) * v2;
+  const T kinetic = 0.5 * at<T>(m.total_mass, i) * v2;
   const T speed = simd::lane_sqrt(v2);
+  sums.add(k, kinetic, speed);
   const auto fast = v2 >= splat<T>(v2_threshold);
-  for (int k = 0; k < simd::kLanes<T>; ++k) {  // in id order, as finish_step would add them
-    if constexpr (simd::kLanes<T> == 1) {
-      sum.kinetic_energy += kinetic;
-      sum.speed_sum += speed;
-    } else {
-      sum.kinetic_energy += kinetic[k];
-      sum.speed_sum += speed[k];
-    }
-    sum.slow += !simd::lane_set(fast, k);
-  }
+  for (int l = 0; l < simd::kLanes<T>; ++l) slow += !simd::lane_set(fast, l);
 }
 
-// fn.template operator()<T>(i) over the movers: vectors of V over 0..n-1 when ids is null
-// (then a scalar tail), one id at a time otherwise.
+// fn.template operator()<T>(i, k) over the movers, i the id and k its place in the pass: vectors
+// of V over 0..n-1 when ids is null (then a scalar tail; k = i), one id at a time otherwise.
 template <class V, class Fn>
 [[gnu::always_inline]] inline void over_movers(MoverSet movers, Fn&& fn) {
   if (movers.ids != nullptr) {
-    for (int k = 0; k < movers.count; ++k) fn.template operator()<Real>(movers.ids[k]);
+    for (int k = 0; k < movers.count; ++k) fn.template operator()<Real>(movers.ids[k], k);
     return;
   }
   constexpr int kW = simd::kLanes<V>;
   int i = 0;
-  for (; i + kW <= movers.count; i += kW) fn.template operator()<V>(i);
-  for (; i < movers.count; ++i) fn.template operator()<Real>(i);
+  for (; i + kW <= movers.count; i += kW) fn.template operator()<V>(i, i);
+  for (; i < movers.count; ++i) fn.template operator()<Real>(i, i);
 }
 
 template <class V>
@@ -118,7 +136,7 @@ template <class V>
   int count = 0;
   const auto run = [&](auto friction) __attribute__((always_inline)) {
     constexpr bool kFriction = decltype(friction)::value;
-    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+    over_movers<V>(movers, [&]<class T>(int i, int) __attribute__((always_inline)) {
       half_kick_at<T, kFriction>(m, i, mu_d, half_step);
       count = drift_at<T>(m, i, step, length, width, look_at_all, look, count);
     });
@@ -134,7 +152,7 @@ template <class V>
   const MotionArrays m = arrays;
   V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
   Real v2 = 0, a2 = 0;
-  over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
+  over_movers<V>(movers, [&]<class T>(int i, int) __attribute__((always_inline)) {
     if constexpr (simd::kLanes<T> == 1) bound_at<Real>(m, i, v2, a2);
     else bound_at<V>(m, i, wide_v2, wide_a2);
   });
@@ -153,22 +171,43 @@ template <class V>
   KickSummary sum;
   V wide_v2 = splat<V>(0), wide_a2 = splat<V>(0);
   Real v2 = 0, a2 = 0;
+  SumLanes<V> wide_sums;
+  LaneSums kinetic, speed;
+  struct Scalars {  // the tail and listed movers: straight into the LaneSums
+    LaneSums& kinetic;
+    LaneSums& speed;
+    [[gnu::always_inline]] void add(int k, Real kinetic_k, Real speed_k) {
+      kinetic.add(k, kinetic_k);
+      speed.add(k, speed_k);
+    }
+  } scalar_sums{kinetic, speed};
+  bool folded = false;
   const auto run = [&](auto friction) __attribute__((always_inline)) {
     constexpr bool kFriction = decltype(friction)::value;
-    over_movers<V>(movers, [&]<class T>(int i) __attribute__((always_inline)) {
-      if constexpr (simd::kLanes<T> == 1)
-        kick_summary_at<Real, kFriction>(m, i, mu_d, half_step, v2_threshold, v2, a2, sum);
-      else
-        kick_summary_at<V, kFriction>(m, i, mu_d, half_step, v2_threshold, wide_v2, wide_a2, sum);
+    over_movers<V>(movers, [&]<class T>(int i, int k) __attribute__((always_inline)) {
+      if constexpr (simd::kLanes<T> == 1) {
+        if (!folded) {  // the vectors' terms come before the tail's in every partial
+          wide_sums.fold_into(kinetic, speed);
+          folded = true;
+        }
+        kick_summary_at<Real, kFriction>(m, i, k, mu_d, half_step, v2_threshold, v2, a2,
+                                         scalar_sums, sum.slow);
+      } else {
+        kick_summary_at<V, kFriction>(m, i, k, mu_d, half_step, v2_threshold, wide_v2, wide_a2,
+                                      wide_sums, sum.slow);
+      }
     });
   };
   if (mu_d > 0) run(std::true_type{});
   else run(std::false_type{});
+  if (!folded) wide_sums.fold_into(kinetic, speed);
   for (int k = 0; k < simd::kLanes<V>; ++k) {
     v2 = v2 < wide_v2[k] ? wide_v2[k] : v2;
     a2 = a2 < wide_a2[k] ? wide_a2[k] : a2;
   }
   sum.bound = {v2, a2};
+  sum.kinetic_energy = kinetic.total();
+  sum.speed_sum = speed.total();
   return sum;
 }
 

@@ -15,8 +15,8 @@ struct MotionArrays {
   Real* vy;
   const Real* fx;        // [force] interaction force
   const Real* fy;
-  const Real* dry_mass;  // [mass]
-  const Real* water;     // [mass]
+  const Real* total_mass;    // [mass] m + w (Eq. 4's mass), for the movers at least
+  const Real* inverse_mass;  // [1/mass] 1 / (m + w), kept with it so no pass divides by it
   const Real* g_sin;     // [length/time^2] downslope gravity where the particle stands
   const Real* g_cos;     // [length/time^2] normal gravity there
   const Real* factor;    // quenched friction factor there
@@ -41,7 +41,17 @@ int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_fri
                    Real half_step, Real step, Real length, Real width, bool look_at_all,
                    int* look);
 
-// Largest |v|^2 and |F^(a)/M|^2 over the movers (0 if none), for the sub-step bound.
+// Sums over movers, added in the order of the SIMD lanes on every path: the k-th mover of the
+// pass into partial sum k mod 4, then (p0 + p1) + (p2 + p3). Four short chains of additions
+// instead of one long one, and the same bits whichever path runs.
+struct LaneSums {
+  Real part[4] = {0, 0, 0, 0};
+  void add(int k, Real value) { part[k & 3] += value; }
+  [[nodiscard]] Real total() const { return (part[0] + part[1]) + (part[2] + part[3]); }
+};
+
+// Largest |v|^2 and |F^(a)/M|^2 over the movers (0 if none), for the sub-step bound; the
+// acceleration is F^(a) times the inverse mass.
 struct MotionBound {
   Real max_speed2 = 0;         // [length^2/time^2]
   Real max_acceleration2 = 0;  // [length^2/time^4]
@@ -49,8 +59,8 @@ struct MotionBound {
 [[nodiscard]] MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers);
 
 // The second half kick of a sub-step with what follows it read off in the same pass: the bound
-// for the next sub-step, the movers' kinetic energy and summed speed (added in id order, as a
-// separate pass would), and how many are not faster than the stopping threshold.
+// for the next sub-step, the movers' kinetic energy and summed speed (added as LaneSums), and
+// how many are not faster than the stopping threshold.
 struct KickSummary {
   MotionBound bound;
   Real kinetic_energy = 0;  // [mass length^2/time^2] sum of (m + w) v^2 / 2

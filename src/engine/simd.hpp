@@ -84,6 +84,15 @@ template <class M>
   return m[k] != 0;
 }
 
+// Whether every lane of a comparison result is set.
+[[gnu::always_inline]] inline bool all_set(bool m) { return m; }
+template <class M>
+[[gnu::always_inline]] inline bool all_set(M m) {
+  auto all = m[0];
+  for (int k = 1; k < static_cast<int>(sizeof(M) / sizeof(m[0])); ++k) all &= m[k];
+  return all != 0;
+}
+
 // sqrt per lane (GCC vectors have none); needs -fno-math-errno to stay a plain instruction.
 template <class T>
 [[gnu::always_inline]] inline T lane_sqrt(T v) {

@@ -78,12 +78,15 @@ void Simulation::initialise() {
   const int n = particles_.size();
   for (RealArray* a : {&factor_, &cohesion_, &g_sin_, &g_cos_, &rest_fx_, &rest_fy_})
     a->setZero(n);
-  for (RealArray* a : {&box_x_lo_, &box_x_hi_, &box_y_lo_, &box_y_hi_}) a->setZero(n);
+  for (RealArray* a : {&box_x_lo_, &box_x_hi_, &box_y_lo_, &box_y_hi_, &total_mass_,
+                       &inverse_mass_})
+    a->setZero(n);
   perturbed_flag_.assign(static_cast<std::size_t>(n), 0);
   movers_.clear();
   left_count_ = 0;
   for (int i = 0; i < n; ++i) {
     refresh_local(i);
+    refresh_mass(i);
     if (particles_.status[i] == ParticleStatus::kMoving) movers_.push_back(i);
     if (particles_.status[i] == ParticleStatus::kLeft) ++left_count_;
   }
@@ -137,6 +140,11 @@ void Simulation::refresh_local_if_moved(int i) {
   const Real x = particles_.x[i], y = particles_.y[i];
   if (x < box_x_lo_[i] || x >= box_x_hi_[i] || y < box_y_lo_[i] || y >= box_y_hi_[i])
     refresh_local(i);
+}
+
+void Simulation::refresh_mass(int i) {
+  total_mass_[i] = particles_.dry_mass[i] + particles_.water[i];
+  inverse_mass_[i] = 1.0 / total_mass_[i];
 }
 
 PairPotential Simulation::pair_potential() const { return potential_; }
@@ -309,6 +317,7 @@ bool Simulation::try_trigger(int i) {
   const Real threshold = static_threshold(i, total_mass);
   if (active_force_squared(i, total_mass) <= threshold * threshold) return false;
   particles_.status[i] = ParticleStatus::kMoving;
+  refresh_mass(i);
   changed_.push_back(i);
   record_trigger(i);
   return true;
@@ -344,6 +353,7 @@ void Simulation::rain_and_check(bool rain, bool check) {
     if (rain) {
       const Real u = counter_uniform(rain_key_, counter0 + static_cast<std::uint64_t>(i));
       water[i] += (multiplicative ? dry[i] + water[i] : Real{1}) * scale * u;
+      if (status[i] == ParticleStatus::kMoving) refresh_mass(i);
     }
     water_sum += water[i];
     if (!check || status[i] != ParticleStatus::kResting) continue;
@@ -441,7 +451,7 @@ void Simulation::integrate(Real duration) {
 MotionArrays Simulation::motion_arrays() {
   Particles& p = particles_;
   return {p.x.data(),        p.y.data(),        p.vx.data(),        p.vy.data(),
-          p.fx.data(),       p.fy.data(),       p.dry_mass.data(),  p.water.data(),
+          p.fx.data(),       p.fy.data(),       total_mass_.data(), inverse_mass_.data(),
           g_sin_.data(),     g_cos_.data(),     factor_.data(),     box_x_lo_.data(),
           box_x_hi_.data(),  box_y_lo_.data(),  box_y_hi_.data()};
 }
@@ -594,11 +604,15 @@ void Simulation::finish_step() {
     const Real* vy = particles_.vy.data();
     const Real* dry = particles_.dry_mass.data();
     const Real* water = particles_.water.data();
+    LaneSums kinetic_sums, speed_sums;
+    int k = 0;
     for_each_mover(movers_, n, [&](int i) {
       const Real v2 = vx[i] * vx[i] + vy[i] * vy[i];
-      kinetic += 0.5 * (dry[i] + water[i]) * v2;
-      speed_sum += std::sqrt(v2);
+      kinetic_sums.add(k, 0.5 * (dry[i] + water[i]) * v2);
+      speed_sums.add(k++, std::sqrt(v2));
     });
+    kinetic = kinetic_sums.total();
+    speed_sum = speed_sums.total();
   }
   if (mean_friction_factor_ < 0) {  // a particle changed surface cell or left
     Real factor_sum = 0;

@@ -84,6 +84,7 @@ class Simulation {
   void derive();
   void refresh_local(int i);
   void refresh_local_if_moved(int i);
+  void refresh_mass(int i);
   void rebuild_forces();
   void ensure_grid();
   [[nodiscard]] bool bulk_motion() const;
@@ -130,6 +131,9 @@ class Simulation {
   // Per particle, what the surface and the slope give where it stands.
   RealArray factor_, cohesion_, g_sin_, g_cos_;
   RealArray box_x_lo_, box_x_hi_, box_y_lo_, box_y_hi_;  // [length] where those stay the same
+  // m + w and 1 / (m + w), current for every moving particle (the passes of motion.hpp read
+  // them); renewed when a particle triggers and when rain falls on a moving one.
+  RealArray total_mass_, inverse_mass_;
   // Interaction force from resting neighbours only: constant while they rest, so a step where
   // few particles move recomputes only the pairs that involve a moving one.
   RealArray rest_fx_, rest_fy_;

@@ -17,11 +17,12 @@ namespace {
 
 // Arrays for n particles with random state; friction factors and a few stopped particles.
 struct State {
-  std::vector<Real> x, y, vx, vy, fx, fy, dry, water, g_sin, g_cos, factor, lo_x, hi_x, lo_y, hi_y;
+  std::vector<Real> x, y, vx, vy, fx, fy, dry, water, total, inverse, g_sin, g_cos, factor, lo_x,
+      hi_x, lo_y, hi_y;
   explicit State(int n, std::uint64_t seed) {
     engine::Rng rng(seed);
-    for (auto* a : {&x, &y, &vx, &vy, &fx, &fy, &dry, &water, &g_sin, &g_cos, &factor, &lo_x, &hi_x,
-                    &lo_y, &hi_y})
+    for (auto* a : {&x, &y, &vx, &vy, &fx, &fy, &dry, &water, &total, &inverse, &g_sin, &g_cos,
+                    &factor, &lo_x, &hi_x, &lo_y, &hi_y})
       a->resize(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < x.size(); ++i) {
       x[i] = 10 * rng.uniform();
@@ -32,6 +33,8 @@ struct State {
       fy[i] = 0.02 * rng.uniform() - 0.01;
       dry[i] = 1e-3 * (1 + rng.uniform());
       water[i] = 1e-3 * rng.uniform();
+      total[i] = dry[i] + water[i];
+      inverse[i] = 1 / total[i];
       g_sin[i] = 3.7;
       g_cos[i] = 9.1;
       factor[i] = 0.5 + rng.uniform();
@@ -43,7 +46,7 @@ struct State {
   }
   engine::MotionArrays arrays() {
     return {x.data(),     y.data(),     vx.data(),     vy.data(),     fx.data(),
-            fy.data(),    dry.data(),   water.data(),  g_sin.data(),  g_cos.data(),
+            fy.data(),    total.data(), inverse.data(), g_sin.data(), g_cos.data(),
             factor.data(), lo_x.data(), hi_x.data(),   lo_y.data(),   hi_y.data()};
   }
 };
@@ -112,29 +115,35 @@ TEST_CASE("the summarising half kick equals the listed pass and a recount of the
         engine::half_kick_and_summarise(dense.arrays(), {nullptr, n}, mu_d, h, threshold2);
     const engine::KickSummary b =
         engine::half_kick_and_summarise(listed.arrays(), {ids.data(), n}, mu_d, h, threshold2);
-    Real v2 = 0, a2 = 0, kinetic = 0, speed_sum = 0;
+    Real v2 = 0, a2 = 0, kinetic[4] = {0, 0, 0, 0}, speed[4] = {0, 0, 0, 0};
+    Real serial_kinetic = 0;  // in plain id order: agrees to round-off
     int slow = 0, differing = 0;
     for (int i = 0; i < n; ++i) {  // brute force over the state after the kick
       differing += dense.vx[i] != listed.vx[i] || dense.vy[i] != listed.vy[i];
       const auto [ux, uy] = kicked(start, i, mu_d, h);
       CHECK(dense.vx[i] == Approx(ux).margin(1e-15));
       const Real m = dense.dry[i] + dense.water[i];
-      const Real ax = m * dense.g_sin[i] + dense.fx[i];
+      // |F^(a) / M|^2, the force times the inverse mass, as the pass computes it.
+      const Real ax = dense.g_sin[i] + dense.fx[i] * (1 / m), ay = dense.fy[i] * (1 / m);
       const Real speed2 = dense.vx[i] * dense.vx[i] + dense.vy[i] * dense.vy[i];
       v2 = std::max(v2, speed2);
-      a2 = std::max(a2, (ax * ax + dense.fy[i] * dense.fy[i]) / (m * m));
-      kinetic += 0.5 * m * speed2;
-      speed_sum += std::sqrt(speed2);
+      a2 = std::max(a2, ax * ax + ay * ay);
+      kinetic[i % 4] += 0.5 * m * speed2;  // the k-th term into partial sum k mod 4
+      serial_kinetic += 0.5 * m * speed2;
+      speed[i % 4] += std::sqrt(speed2);
       slow += speed2 < threshold2;
     }
+    const Real kinetic_sum = (kinetic[0] + kinetic[1]) + (kinetic[2] + kinetic[3]);
+    const Real speed_sum = (speed[0] + speed[1]) + (speed[2] + speed[3]);
     CAPTURE(mu_d);
     CHECK(differing == 0);
     CHECK(slow > 0);
     for (const engine::KickSummary& s : {a, b}) {
       CHECK(s.bound.max_speed2 == v2);
       CHECK(s.bound.max_acceleration2 == a2);
-      CHECK(s.kinetic_energy == kinetic);  // same terms, same order
+      CHECK(s.kinetic_energy == kinetic_sum);  // same terms, same order
       CHECK(s.speed_sum == speed_sum);
+      CHECK(s.kinetic_energy == Approx(serial_kinetic).epsilon(1e-14));
       CHECK(s.slow == slow);
     }
   }
