@@ -12,6 +12,8 @@ namespace {
 // [length] Far enough that a padding pair is never within the cutoff, near enough that its
 // kernel stays clear of subnormal numbers.
 constexpr Real kSentinelDistance = 1e6;
+// Pair slots the list builder fills with a particle's index at once (see make_pairs).
+constexpr std::size_t kFillWidth = 8;
 }  // namespace
 
 Real PairPotential::energy(Real r2) const {
@@ -83,7 +85,9 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
 }
 
 // Verlet list (Verlet 1967) over the cell list: every pair closer than cutoff + skin, found
-// with the half shell of Fig. 2b, kept until some particle has moved half a skin.
+// with the half shell of Fig. 2b, kept until some particle has moved half a skin. Pairs seen
+// across a periodic edge go to a list of their own, so the loop over all the others needs no
+// minimum image (see gather_if_valid for why that stays true while the list is kept).
 void CellList::make_pairs(const Domain& domain, Real reach) {
   // (0, 1) first: away from the edges it follows the cell itself in memory, and (1, -1),
   // (1, 0), (1, 1) follow each other, so most cells scan two contiguous runs, not five.
@@ -92,13 +96,10 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   const int ncx = ncx_, ncy = ncy_;  // locals: the int stores below could alias the members
   const int n = static_cast<int>(order_.size());
   // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
-  if (pair_b_.size() < static_cast<std::size_t>(4 * n)) {
-    pair_a_.resize(static_cast<std::size_t>(4 * n));
-    pair_b_.resize(static_cast<std::size_t>(4 * n));
-  }
+  direct_.reserve(static_cast<std::size_t>(4 * n));
   const Real* position = position_.data();
   const int* cell_start = cell_start_.data();
-  std::size_t count = 0;
+  std::size_t count = 0, wrapped_count = 0;
   struct Run {  // candidates b in [begin, end), seen across the edges shifted by (x, y)
     int begin, end;
     Real shift_x, shift_y;
@@ -111,12 +112,10 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       Run runs[5];  // not value-initialised: this runs once per cell
       runs[0] = {begin, end, 0, 0};  // the cell itself: b > a there
       int run_count = 1;
-      const bool interior = cy > 0 && cy + 1 < ncy && (cx + 1 < ncx || domain.periodic_x);
+      const bool interior = cy > 0 && cy + 1 < ncy && cx + 1 < ncx;
       if (interior) {  // the common case: the two contiguous runs, directly
-        const Real shift_x = cx + 1 < ncx ? 0 : domain.length;
-        const int d = (cx + 1 < ncx ? c + ncy : cy) - 1;
         runs[0].end = cell_start[c + 2];
-        runs[1] = {cell_start[d], cell_start[d + 3], shift_x, 0};
+        runs[1] = {cell_start[c + ncy - 1], cell_start[c + ncy + 2], 0, 0};
         run_count = 2;
       }
       for (const auto& offset : kShell) {
@@ -140,45 +139,80 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
         else
           runs[run_count++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y};
       }
-      std::size_t candidates = 0;
-      for (int k = 0; k < run_count; ++k)
-        candidates += static_cast<std::size_t>(runs[k].end - runs[k].begin);
-      // Room for every candidate of this cell, so the loops below write without checks.
-      const std::size_t need = count + static_cast<std::size_t>(end - begin) * candidates;
-      if (pair_b_.size() < need + kPairBlock) {
-        const std::size_t size = std::max(need + kPairBlock, 2 * pair_b_.size());
-        pair_a_.resize(size);
-        pair_b_.resize(size);
+      std::size_t candidates = 0, wrapped_candidates = 0;
+      for (int k = 0; k < run_count; ++k) {
+        const auto size = static_cast<std::size_t>(runs[k].end - runs[k].begin);
+        (runs[k].shift_x == 0 && runs[k].shift_y == 0 ? candidates : wrapped_candidates) += size;
       }
-      int* out_a = pair_a_.data();
-      int* out_b = pair_b_.data();
+      // Room for every candidate of this cell (and the a-fill's overhang), so the loops below
+      // write without checks.
+      const auto particles = static_cast<std::size_t>(end - begin);
+      direct_.make_room(count + particles * candidates + kFillWidth + kPairBlock);
+      wrapped_.make_room(wrapped_count + particles * wrapped_candidates + kPairBlock);
+      int* out_a = direct_.a.data();
+      int* out_b = direct_.b.data();
+      int* wrapped_a = wrapped_.a.data();
+      int* wrapped_b = wrapped_.b.data();
+      // Branch-free compaction: write every candidate b of [from, to), keep those within
+      // reach; returns the new count of out.
+      const auto scan = [&](int* out, std::size_t at, int from, int to, Real sx, Real sy)
+                            __attribute__((always_inline)) {
+        for (int b = from; b < to; ++b) {
+          const Real dx = position[2 * b] + sx, dy = position[2 * b + 1] + sy;
+          out[at] = 2 * b;
+          at += dx * dx + dy * dy < reach2;
+        }
+        return at;
+      };
       for (int a = begin; a < end; ++a) {
         const Real xa = position[2 * a], ya = position[2 * a + 1];
-        for (int k = 0; k < run_count; ++k) {
-          const Run& run = runs[k];
-          const Real sx = run.shift_x - xa, sy = run.shift_y - ya;
-          // Branch-free compaction: write every candidate, keep those within reach.
-          for (int b = k == 0 ? a + 1 : run.begin; b < run.end; ++b) {
-            const Real dx = position[2 * b] + sx, dy = position[2 * b + 1] + sy;
-            out_a[count] = 2 * a;
-            out_b[count] = 2 * b;
-            count += dx * dx + dy * dy < reach2;
+        const std::size_t first = count, wrapped_first = wrapped_count;
+        if (interior) {  // two direct runs
+          count = scan(out_b, count, a + 1, runs[0].end, -xa, -ya);
+          count = scan(out_b, count, runs[1].begin, runs[1].end, -xa, -ya);
+        } else {
+          for (int k = 0; k < run_count; ++k) {
+            const Run& run = runs[k];
+            const int from = k == 0 ? a + 1 : run.begin;
+            const Real sx = run.shift_x - xa, sy = run.shift_y - ya;
+            if (run.shift_x == 0 && run.shift_y == 0)
+              count = scan(out_b, count, from, run.end, sx, sy);
+            else
+              wrapped_count = scan(wrapped_b, wrapped_count, from, run.end, sx, sy);
           }
+          for (std::size_t q = wrapped_first; q < wrapped_count; ++q) wrapped_a[q] = 2 * a;
         }
+        // The a of those pairs: a fixed-width fill (one store per candidate less, and no loop
+        // exit to mispredict), the rare longer run finished one by one.
+        std::fill_n(out_a + first, kFillWidth, 2 * a);
+        for (std::size_t q = first + kFillWidth; q < count; ++q) out_a[q] = 2 * a;
       }
     }
   }
-  if (pair_b_.size() < count + kPairBlock) {
-    pair_a_.resize(count + kPairBlock);
-    pair_b_.resize(count + kPairBlock);
+  direct_.finish(count, n);
+  wrapped_.finish(wrapped_count, n);
+}
+
+void CellList::PairBuffer::make_room(std::size_t size) {
+  if (b.size() >= size) return;
+  const std::size_t grown = std::max(size, 2 * b.size());
+  a.resize(grown);
+  b.resize(grown);
+}
+
+void CellList::PairBuffer::reserve(std::size_t size) {
+  if (b.size() < size) make_room(size);
+}
+
+// Pads to whole blocks with the sentinel pair (the two slots after the n particles).
+void CellList::PairBuffer::finish(std::size_t pairs, int n) {
+  make_room(pairs + kPairBlock);
+  while (pairs % kPairBlock != 0) {
+    a[pairs] = 2 * n;
+    b[pairs] = 2 * (n + 1);
+    ++pairs;
   }
-  // Pad to whole blocks with the sentinel pair.
-  while (count % kPairBlock != 0) {
-    pair_a_[count] = 2 * n;
-    pair_b_[count] = 2 * (n + 1);
-    ++count;
-  }
-  pair_count_ = count;
+  count = pairs;
 }
 
 // Gathers the positions in list order and says whether the list still holds: same set of
@@ -200,16 +234,27 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
   Real* force = force_.data();
   const bool periodic_x = domain.periodic_x, periodic_y = domain.periodic_y;
   const Real length = domain.length, width = domain.width;
+  const Real half_length = length / 2, half_width = width / 2;
   for (std::size_t k = 0; k < n; ++k) {
     const int i = order[k];
     if (status[i] == ParticleStatus::kLeft) return false;
-    const Real x = px[i], y = py[i];
+    Real x = px[i], y = py[i];
+    const Real x_built = built[2 * k], y_built = built[2 * k + 1];
+    Real dx = x - x_built, dy = y - y_built;
+    // Unwrapped: a particle that crossed a periodic edge since the build is put back on the
+    // side it was built on, so every pair of the direct list is still seen without a minimum
+    // image (its separation is the build's plus two half skins at most, far below half a box).
+    if (periodic_x) {
+      x = dx > half_length ? x - length : dx < -half_length ? x + length : x;
+      dx = x - x_built;
+    }
+    if (periodic_y) {
+      y = dy > half_width ? y - width : dy < -half_width ? y + width : y;
+      dy = y - y_built;
+    }
     position[2 * k] = x;
     position[2 * k + 1] = y;
     force[2 * k] = force[2 * k + 1] = 0;  // here rather than in a pass of its own
-    Real dx = x - built[2 * k], dy = y - built[2 * k + 1];
-    if (periodic_x) dx = std::min(std::abs(dx), length - std::abs(dx));
-    if (periodic_y) dy = std::min(std::abs(dy), width - std::abs(dy));
     if (dx * dx + dy * dy > limit2) return false;
   }
   return true;
@@ -230,9 +275,19 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     cutoff_ = potential.cutoff;
     domain_ = domain;
   }
-  const PairList pairs{pair_a_.data(), pair_b_.data(), pair_count_};
-  accumulate_pair_forces(potential, domain, pairs, position_.data(), force_.data(), simd_path_);
-  const Real energy = want_energy ? pair_energy(potential, domain, pairs, position_.data()) : 0;
+  // The direct pairs without a minimum image, then those across a periodic edge with it.
+  const Domain open{domain.length, domain.width, false, false};
+  const PairList direct{direct_.a.data(), direct_.b.data(), direct_.count};
+  const PairList wrapped{wrapped_.a.data(), wrapped_.b.data(), wrapped_.count};
+  accumulate_pair_forces(potential, open, direct, position_.data(), force_.data(), simd_path_);
+  if (wrapped.count > 0)
+    accumulate_pair_forces(potential, domain, wrapped, position_.data(), force_.data(),
+                           simd_path_);
+  Real energy = 0;
+  if (want_energy) {
+    energy = pair_energy(potential, open, direct, position_.data()) +
+             pair_energy(potential, domain, wrapped, position_.data());
+  }
   if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
     particles.fx.setZero();
     particles.fy.setZero();

@@ -36,9 +36,16 @@ class CellList {
   std::vector<Real> position_, force_;
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
   std::vector<int> fill_;          // scratch of build()
-  std::vector<int> pair_a_, pair_b_;  // Verlet list: pairs within reach, grouped by a, padded
-                                      // (offsets 2k into position_, see PairList)
-  std::size_t pair_count_ = 0;        // pairs in use, a multiple of kPairBlock
+  // Verlet list: pairs within reach, grouped by a, padded to whole blocks (offsets 2k into
+  // position_, see PairList); those found across a periodic edge apart.
+  struct PairBuffer {
+    std::vector<int> a, b;
+    std::size_t count = 0;  // pairs in use, a multiple of kPairBlock
+    void make_room(std::size_t size);
+    void reserve(std::size_t size);
+    void finish(std::size_t pairs, int n);
+  };
+  PairBuffer direct_, wrapped_;
   SimdPath simd_path_ = SimdPath::kAuto;
   std::vector<Real> position_built_;  // positions when the list was built
   Real skin_ = 0, cutoff_ = 0;

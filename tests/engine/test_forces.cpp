@@ -1,6 +1,7 @@
 // Cell-list forces against an O(N^2) brute force; Newton's third law.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "engine/cell_list.hpp"
 #include "engine/rng.hpp"
@@ -116,4 +117,52 @@ TEST_CASE("the SSE2 and AVX2 pair loops give the same bits") {
       CHECK((wide.fy - brute.fy).abs().maxCoeff() <= 1e-10 * scale);
     }
   }
+}
+
+TEST_CASE("a kept pair list stays exact while particles cross periodic edges") {
+  // Moves of 0.02 per call, five calls: less than half the skin (0.15 at cutoff 1), so the list
+  // built at the first call is kept, while the particles placed next to the edges cross them.
+  const engine::Domain domain{11.0, 8.0, true, true};
+  const engine::PairPotential potential{engine::Potential::kLennardJones12_6, 1.0, 0.85, 1.0,
+                                        false};
+  engine::Particles p = random_particles(250, domain, 11);
+  engine::Rng rng(12);
+  std::vector<Real> ux(static_cast<std::size_t>(p.size())), uy(ux.size());
+  for (int i = 0; i < p.size(); ++i) {
+    if (i % 3 == 0) {  // a third start within 0.05 of an edge, heading across it
+      p.x[i] = i % 2 == 0 ? 0.05 * rng.uniform() : domain.length - 0.05 * rng.uniform();
+      p.y[i] = i % 4 == 0 ? 0.05 * rng.uniform() : domain.width - 0.05 * rng.uniform();
+    }
+    const Real phi = 2 * std::acos(-1.0) * rng.uniform();
+    ux[i] = 0.02 * std::cos(phi);
+    uy[i] = 0.02 * std::sin(phi);
+    if (i % 3 == 0) {
+      ux[i] = (p.x[i] < 1 ? -0.02 : 0.02);
+      uy[i] = (p.y[i] < 1 ? -0.02 : 0.02);
+    }
+  }
+  engine::CellList cells;
+  int crossings = 0;
+  for (int call = 0; call < 6; ++call) {
+    engine::Particles brute = p;
+    const Real e_cells = cells.compute_forces(p, potential, domain, true);
+    const Real e_brute = engine::brute_force_forces(brute, potential, domain, true);
+    CAPTURE(call);
+    CHECK(e_cells == Approx(e_brute).epsilon(1e-10));
+    const Real scale = brute.fx.abs().maxCoeff() + brute.fy.abs().maxCoeff();
+    CHECK((p.fx - brute.fx).abs().maxCoeff() <= 1e-10 * scale);
+    CHECK((p.fy - brute.fy).abs().maxCoeff() <= 1e-10 * scale);
+    for (int i = 0; i < p.size(); ++i) {  // move, and wrap as the simulation does
+      p.x[i] += ux[i];
+      p.y[i] += uy[i];
+      const bool crossed = p.x[i] < 0 || p.x[i] >= domain.length || p.y[i] < 0 ||
+                           p.y[i] >= domain.width;
+      crossings += crossed && p.status[i] != engine::ParticleStatus::kLeft;
+      if (p.x[i] < 0) p.x[i] += domain.length;
+      if (p.x[i] >= domain.length) p.x[i] -= domain.length;
+      if (p.y[i] < 0) p.y[i] += domain.width;
+      if (p.y[i] >= domain.width) p.y[i] -= domain.width;
+    }
+  }
+  CHECK(crossings > 20);
 }
