@@ -32,7 +32,7 @@ class CellList {
   std::vector<int> cell_start_;    // ncx*ncy + 1 offsets into order_
   std::vector<int> order_;         // particle ids in cell order
   // Gathered positions and forces in cell order, (x, y) interleaved, then two sentinels (the
-  // padding pairs' ends).
+  // padding pairs' ends). Positions of a kept list are unwrapped (see gather_if_valid).
   std::vector<Real> position_, force_;
   std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
   std::vector<int> fill_;          // scratch of build()
