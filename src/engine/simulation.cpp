@@ -353,7 +353,6 @@ void Simulation::rain_and_check(bool rain, bool check) {
     if (rain) {
       const Real u = counter_uniform(rain_key_, counter0 + static_cast<std::uint64_t>(i));
       water[i] += (multiplicative ? dry[i] + water[i] : Real{1}) * scale * u;
-      if (status[i] == ParticleStatus::kMoving) refresh_mass(i);
     }
     water_sum += water[i];
     if (!check || status[i] != ParticleStatus::kResting) continue;
@@ -365,6 +364,10 @@ void Simulation::rain_and_check(bool rain, bool check) {
   }
   total_water_ = water_sum;
   if (!changed_.empty()) update_status(false);
+  // The movers' masses changed (those that triggered just now have theirs already); outside
+  // the loop above, which the quiet steps run alone.
+  if (rain)
+    for (const int i : movers_) refresh_mass(i);
 }
 
 void Simulation::step() {

@@ -55,3 +55,48 @@ TEST_CASE("after every step no resting particle is over its threshold and the ob
     check_invariants_over(p, 800);
   }
 }
+
+TEST_CASE("rain on moving particles: every kick divides by the mass of that step") {
+  // Two particles pushing each other apart, no gravity or friction, rain while they move
+  // (no time-scale separation): each step's velocity change is velocity Verlet's,
+  // (F_old + F_new) / (2 M) dt, with M = m + w after this step's rain (Eqs. 5, 12-14).
+  engine::Params p;
+  p.grid_nx = p.grid_ny = 2;  // the grid is not used, but must fit
+  p.slope_length = p.slope_width = 10;
+  p.gravity = 0;
+  p.static_friction_dry = p.static_friction_wet = 0;
+  p.dynamic_friction_dry = p.dynamic_friction_wet = 0;
+  p.cohesion = p.cohesion_noise = 0;
+  p.friction_spread = 0;
+  p.velocity_threshold = 0;
+  p.time_scale_separation = false;
+  p.rain_intensity = 50;  // masses grow by up to 0.5 % a step
+  p.max_displacement = 1e9;  // one sub-step per step
+  p.cutoff = 2.5;            // the pair stays bound and oscillates
+  engine::Particles two;
+  two.resize(2);
+  two.x << 5.0, 5.9;
+  two.y << 5.0, 5.0;
+  two.dry_mass.setConstant(p.mass);
+  two.status.setConstant(engine::ParticleStatus::kMoving);
+  engine::Simulation sim(p, two);
+  int checked = 0;
+  for (int step = 0; step < 40; ++step) {
+    const engine::Particles before = sim.particles();
+    sim.step();
+    const engine::Particles& after = sim.particles();
+    REQUIRE(sim.observables().substeps == 1);
+    for (int i = 0; i < 2; ++i) {
+      REQUIRE(after.water[i] > before.water[i]);  // it rained on the movers
+      const Real inverse_mass = 1.0 / (after.dry_mass[i] + after.water[i]);
+      const Real half = p.dt / 2;
+      const Real expected = (before.vx[i] + before.fx[i] * inverse_mass * half) +
+                            after.fx[i] * inverse_mass * half;
+      const Real change = std::abs(expected - before.vx[i]);
+      REQUIRE(change > 0);
+      CHECK(std::abs(after.vx[i] - expected) <= 1e-12 * change);
+      ++checked;
+    }
+  }
+  CHECK(checked == 80);
+}
