@@ -1,4 +1,4 @@
-// Small parameter sets for engine tests: one particle, a quiet slope, a gas in a box.
+// Small parameter sets for engine tests: one particle, an active slope, plain molecular dynamics.
 #pragma once
 
 #include "engine/params.hpp"
@@ -36,6 +36,20 @@ inline engine::Params active_slope(int n, double length) {
   p.cohesion = 0.001;
   p.cohesion_noise = 0.001;
   p.epsilon = 1e-3;
+  return p;
+}
+
+// Plain molecular dynamics: no gravity, friction, cohesion or rain, nothing ever stops; the
+// particles interact only with each other (Eqs. 6-7) and move by velocity Verlet.
+inline engine::Params frictionless_gravity_free() {
+  engine::Params p;
+  p.gravity = 0;
+  p.static_friction_dry = p.static_friction_wet = 0;
+  p.dynamic_friction_dry = p.dynamic_friction_wet = 0;
+  p.cohesion = p.cohesion_noise = 0;
+  p.friction_spread = 0;
+  p.rain_intensity = 0;
+  p.velocity_threshold = 0;
   return p;
 }
 

@@ -60,15 +60,9 @@ TEST_CASE("rain on moving particles: every kick divides by the mass of that step
   // Two particles pushing each other apart, no gravity or friction, rain while they move
   // (no time-scale separation): each step's velocity change is velocity Verlet's,
   // (F_old + F_new) / (2 M) dt, with M = m + w after this step's rain (Eqs. 5, 12-14).
-  engine::Params p;
+  engine::Params p = test::frictionless_gravity_free();
   p.grid_nx = p.grid_ny = 2;  // the grid is not used, but must fit
   p.slope_length = p.slope_width = 10;
-  p.gravity = 0;
-  p.static_friction_dry = p.static_friction_wet = 0;
-  p.dynamic_friction_dry = p.dynamic_friction_wet = 0;
-  p.cohesion = p.cohesion_noise = 0;
-  p.friction_spread = 0;
-  p.velocity_threshold = 0;
   p.time_scale_separation = false;
   p.rain_intensity = 50;  // masses grow by up to 0.5 % a step
   p.max_displacement = 1e9;  // one sub-step per step

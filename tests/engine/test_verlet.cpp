@@ -4,6 +4,7 @@
 
 #include "engine/rng.hpp"
 #include "engine/simulation.hpp"
+#include "engine_test_support.hpp"
 
 using namespace rainslide;
 using engine::Real;
@@ -12,18 +13,11 @@ namespace {
 
 // A 2D Lennard-Jones liquid in a periodic box, everything moving, no gravity, no friction.
 engine::Simulation make_gas(Real dt) {
-  engine::Params p;
+  engine::Params p = test::frictionless_gravity_free();
   p.grid_nx = p.grid_ny = 12;
   p.slope_length = p.slope_width = 12;
   p.downslope = engine::DownslopeBoundary::kPeriodic;
   p.lateral = engine::LateralBoundary::kPeriodic;
-  p.gravity = 0;
-  p.static_friction_dry = p.static_friction_wet = 0;
-  p.dynamic_friction_dry = p.dynamic_friction_wet = 0;
-  p.cohesion = p.cohesion_noise = 0;
-  p.friction_spread = 0;
-  p.rain_intensity = 0;
-  p.velocity_threshold = 0;  // nothing ever stops
   p.mass = 1;
   p.epsilon = 1;
   p.sigma = 0.95;            // slightly compressed lattice: forces from the first step on
