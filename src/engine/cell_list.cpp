@@ -96,7 +96,7 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
   const int ncx = ncx_, ncy = ncy_;  // locals: the int stores below could alias the members
   const int n = static_cast<int>(order_.size());
   // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
-  direct_.reserve(static_cast<std::size_t>(4 * n));
+  direct_.make_room(static_cast<std::size_t>(4 * n));
   const Real* position = position_.data();
   const int* cell_start = cell_start_.data();
   std::size_t count = 0, wrapped_count = 0;
@@ -198,10 +198,6 @@ void CellList::PairBuffer::make_room(std::size_t size) {
   const std::size_t grown = std::max(size, 2 * b.size());
   a.resize(grown);
   b.resize(grown);
-}
-
-void CellList::PairBuffer::reserve(std::size_t size) {
-  if (b.size() < size) make_room(size);
 }
 
 // Pads to whole blocks with the sentinel pair (the two slots after the n particles).

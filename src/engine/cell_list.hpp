@@ -41,8 +41,7 @@ class CellList {
   struct PairBuffer {
     std::vector<int> a, b;
     std::size_t count = 0;  // pairs in use, a multiple of kPairBlock
-    void make_room(std::size_t size);
-    void reserve(std::size_t size);
+    void make_room(std::size_t size);  // at least size slots, growing geometrically
     void finish(std::size_t pairs, int n);
   };
   PairBuffer direct_, wrapped_;
