@@ -57,7 +57,7 @@ TEST_CASE("after every step no resting particle is over its threshold and the ob
 }
 
 TEST_CASE("rain on moving particles: every kick divides by the mass of that step") {
-  // Two particles pushing each other apart, no gravity or friction, rain while they move
+  // A bound pair oscillating (cutoff 2.5), no gravity or friction, rain while they move
   // (no time-scale separation): each step's velocity change is velocity Verlet's,
   // (F_old + F_new) / (2 M) dt, with M = m + w after this step's rain (Eqs. 5, 12-14).
   engine::Params p = test::frictionless_gravity_free();
@@ -66,7 +66,7 @@ TEST_CASE("rain on moving particles: every kick divides by the mass of that step
   p.time_scale_separation = false;
   p.rain_intensity = 50;  // masses grow by up to 0.5 % a step
   p.max_displacement = 1e9;  // one sub-step per step
-  p.cutoff = 2.5;            // the pair stays bound and oscillates
+  p.cutoff = 2.5;            // within reach of the attraction: the pair stays bound
   engine::Particles two;
   two.resize(2);
   two.x << 5.0, 5.9;
