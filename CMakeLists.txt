@@ -12,10 +12,15 @@ endif()
 
 option(RAINSLIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAINSLIDE_BUILD_TESTS "Build the Catch2 test suite" ON)
+# Off: the engine's 2-lane SIMD code only (SSE2, what a CPU without AVX2 runs), for CI.
+option(RAINSLIDE_AVX2 "Let the engine use AVX2 where the CPU has it (x86-64)" ON)
 
 # One warning set and one floating-point contract for every target: -ffp-contract=off keeps
 # results bit-identical between the Release, Debug and sanitizer builds (no fused multiply-add).
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(NOT RAINSLIDE_AVX2)
+  add_compile_definitions(RAINSLIDE_NO_AVX2)
+endif()
 if(RAINSLIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
