@@ -22,9 +22,8 @@ using Vec4 = double __attribute__((vector_size(32)));  // AVX2, behind a CPU che
 template <class T>
 constexpr int kLanes = std::is_floating_point_v<T> ? 1 : static_cast<int>(sizeof(T) / sizeof(Real));
 
-// The AVX2 paths exist on x86 only (elsewhere, or with -DRAINSLIDE_NO_AVX2, which CMake sets for
-// RAINSLIDE_AVX2=OFF, the 2-lane code
-// runs alone: GCC maps it to NEON on ARM).
+// The AVX2 paths exist on x86 only. Elsewhere, or with -DRAINSLIDE_NO_AVX2 (which CMake sets
+// for RAINSLIDE_AVX2=OFF), the 2-lane code runs alone: GCC maps it to NEON on ARM.
 #if (defined(__x86_64__) || defined(__i386__)) && !defined(RAINSLIDE_NO_AVX2)
 #define RAINSLIDE_AVX2 1
 #else
