@@ -8,8 +8,9 @@
 
 namespace rainslide::engine {
 
-// Both clocks (ARCHITECTURE.md "Two clocks"): rain_time advances only while rain acts (with
-// time-scale separation it stands still while anything slides); dynamics_time always advances.
+// Both clocks (docs/model.md "Time-scale separation (Sec. 3.1) and the two clocks"): rain_time
+// advances only while rain acts (with time-scale separation it stands still while anything
+// slides); dynamics_time always advances.
 struct Observables {
   std::int64_t step = 0;          // steps taken
   Real rain_time = 0;             // [time] rain clock

@@ -77,7 +77,7 @@ inline double counter_uniform(std::uint64_t key, std::uint64_t counter) {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-// Stream numbers: one generator per stochastic source (ARCHITECTURE.md "Determinism").
+// Stream numbers: one generator per stochastic source (docs/architecture.md "Determinism").
 inline constexpr std::uint64_t kRainStream = 1;
 inline constexpr std::uint64_t kSurfaceStream = 2;
 inline constexpr std::uint64_t kScriptStream = 3;
