@@ -76,9 +76,18 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   CLI::App* plot = app.add_subcommand("plot", "re-plot run folders (several: comparison plots)");
   plot->add_option("dirs", request.plot_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
   plot->add_option("--label", request.plot_labels, "legend label per folder (repeatable)");
-  plot->add_option("--out,-o", request.plot_out, "where to write (default DIR/plots, or ./comparison)");
+  plot->add_option("--out,-o", request.plot_out,
+                   "where to write (default DIR/plots; several folders: FIRST/comparison)");
+  plot->add_flag("--log-energy", request.plot_log_energy,
+                 "kinetic energy on a log axis (energy, compare_energy)");
+  plot->add_option("--clock", request.plot_clock,
+                   "time axis of the time series: dynamics (default, as the live strip chart) "
+                   "or rain")
+      ->check(CLI::IsMember({"dynamics", "rain"}))
+      ->capture_default_str();
   plot->footer("Every plot is NAME.dat + NAME.gp (+ NAME.png when gnuplot is installed). For slides\n"
-               "in another format: cd OUT && gnuplot -e 'term=\"svg\"' NAME.gp (or \"pdfcairo\").");
+               "in another format: cd OUT && gnuplot -e 'term=\"svg\"' NAME.gp (or \"pdfcairo\");\n"
+               "another clock or a log energy axis: gnuplot -e 'clock=\"rain\"; logy=1' energy.gp.");
 
   app.add_subcommand("params", "list every parameter with its unit, default and meaning");
   app.require_subcommand(0, 1);

@@ -27,7 +27,9 @@ struct CliRequest {
   bool quiet = false;                          // run: no progress bar, no summary
   std::vector<std::filesystem::path> plot_dirs;  // plot: run folders (several: comparison)
   std::vector<std::string> plot_labels;
-  std::filesystem::path plot_out;              // plot: where (default DIR/plots or ./comparison)
+  std::filesystem::path plot_out;              // plot: where (default DIR/plots or FIRST/comparison)
+  bool plot_log_energy = false;                // plot: kinetic energy on a log axis
+  std::string plot_clock = "dynamics";         // plot: time axis of the time series
 };
 
 // False when parsing ends the program (help, version, usage error): `exit_code` then holds the

@@ -66,12 +66,16 @@ int plot_folders(const app::CliRequest& request) {
     std::vector<exporter::RunData> runs;
     for (const auto& dir : request.plot_dirs) runs.push_back(exporter::read_run_folder(dir));
     exporter::PlotOptions options;
+    options.energy_log_y = request.plot_log_energy;
+    options.clock = request.plot_clock == "rain" ? exporter::Clock::kRain : exporter::Clock::kDynamics;
     exporter::PlotReport report;
     if (runs.size() == 1) {
       options.out_dir = request.plot_out.empty() ? request.plot_dirs[0] / "plots" : request.plot_out;
       report = exporter::write_plots(runs[0], options);
     } else {
-      options.out_dir = request.plot_out.empty() ? "comparison" : request.plot_out;
+      // Under the first run, not the current folder (a source checkout gets no stray folder).
+      options.out_dir =
+          request.plot_out.empty() ? request.plot_dirs[0] / "comparison" : request.plot_out;
       std::vector<std::string> labels = request.plot_labels;
       for (std::size_t k = labels.size(); k < runs.size(); ++k)
         labels.push_back(request.plot_dirs[k].filename().string());

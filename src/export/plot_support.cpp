@@ -330,8 +330,9 @@ int key_shrink(const Plot& plot) {
       chars += (static_cast<unsigned char>(cmd[k]) & 0xC0) != 0x80 ? 1 : 0;  // UTF-8 code points
     longest = std::max(longest, chars);
   }
-  // Measured on pngcairo at 14-16 pt.
-  return -static_cast<int>(std::min<std::size_t>(7, longest / 5));
+  // Measured on pngcairo at 14-16 pt; a short legend ("Sim 1") has no such excess and keeps its
+  // width (shrunk, its text would cross the box).
+  return -static_cast<int>(std::min<std::size_t>(7, longest / 6));
 }
 
 void fit_key_width(Plot& plot) {

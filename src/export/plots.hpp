@@ -13,7 +13,8 @@
 
 namespace rainslide::exporter {
 
-// Which clock the time axes (and the trigger intervals) use; see ARCHITECTURE.md "Two clocks".
+// Which clock a time axis or the trigger intervals use; see docs/model.md "Time-scale separation
+// (Sec. 3.1) and the two clocks".
 enum class Clock { kRain, kDynamics };
 
 struct PlotOptions {
@@ -22,7 +23,11 @@ struct PlotOptions {
   std::optional<std::filesystem::path> gnuplot;  // executable to use; unset: `gnuplot` on $PATH
   std::chrono::milliseconds gnuplot_timeout{60000};  // per script
   ScriptStyle style;                      // 1280 x 800 px, 16 pt by default
-  Clock clock = Clock::kRain;             // default time axis of the scripts (`clock` variable)
+  // Default time axis of the time-series scripts (`clock` variable): the dynamics clock, as the
+  // live view's strip chart, so an avalanche has its own time course instead of a spike.
+  Clock clock = Clock::kDynamics;
+  // The clock of the trigger intervals: the rain clock, the slow loading between failures.
+  Clock interval_clock = Clock::kRain;
   bool energy_log_y = false;              // kinetic energy on a log axis (`logy` variable)
   std::size_t energy_bins = 0;            // linear bins of the KE distribution; 0: Sturges
   std::size_t interval_bins = 0;          // log bins of the trigger intervals; 0: Sturges

@@ -191,7 +191,7 @@ void energy_distribution_plot(PlotSink& sink, const Series& s) {
 
 void trigger_intervals_plot(PlotSink& sink, const std::vector<Series>& series,
                             const std::string& name) {
-  const Clock clock = sink.options().clock;
+  const Clock clock = sink.options().interval_clock;
   Plot plot;
   plot.name = name;
   plot.description = "distribution of the intervals between trigger times, log-log, power-law "

@@ -32,7 +32,8 @@ DatBlock particle_block(const RunData& run, std::string title, bool initial,
 }
 
 // The slope outline, x in [0, slope_length], y in [0, slope_width], when the run knows them, and
-// explicit ranges around the slope and every drawn particle (autoscale would clip the outline).
+// explicit ranges around the slope and every drawn particle (autoscale would clip the outline),
+// the y range reversed so the plot is oriented as the live map.
 void slope_outline(Plot& plot, const std::vector<const RunData*>& runs) {
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   const auto grow = [&](double x, double y) {
@@ -67,7 +68,8 @@ void slope_outline(Plot& plot, const std::vector<const RunData*>& runs) {
   const double margin = 0.03 * std::max({x_hi - x_lo, y_hi - y_lo, 1.0});
   plot.setup.push_back("set xrange [" + gp_number(x_lo - margin) + ":" + gp_number(x_hi + margin) +
                        "]");
-  plot.setup.push_back("set yrange [" + gp_number(y_lo - margin) + ":" + gp_number(y_hi + margin) +
+  // y grows downwards, as on the live map (the slope seen from above, its top edge at y = 0).
+  plot.setup.push_back("set yrange [" + gp_number(y_hi + margin) + ":" + gp_number(y_lo - margin) +
                        "]");
 }
 
@@ -75,7 +77,8 @@ void position_axes(Plot& plot, const std::vector<Series>& series) {
   const PlotUnits units(series);
   units.add_note(plot, series);
   plot.setup.push_back("set xlabel " + gp_quote("x, downslope → " + units.axis("length")));
-  plot.setup.push_back("set ylabel " + gp_quote("y, across the slope " + units.axis("length")));
+  plot.setup.push_back("set ylabel " +
+                       gp_quote("y, across the slope, downwards ↓ " + units.axis("length")));
   plot.setup.push_back("set size ratio -1");
   // Below the map, so the map can use the whole width of a slide.
   plot.setup.push_back("set key outside bottom center horizontal");

@@ -36,5 +36,14 @@ expect 0 "events" -- "$bin" run sim1 --until 1 --out ok --set grid_nx=5 --set gr
 expect 0 "headless" -- "$bin" --until 2 --out bare
 [ -f bare/timeseries.csv ] || { echo "FAIL: bare command wrote no timeseries"; failures=$((failures + 1)); }
 expect 0 "static_friction_dry" -- "$bin" params
-echo "$((14 - failures)) passed, $failures failed"
+# Comparison plots go under the first folder (never into the current one) and say where.
+expect 0 "ok2" -- "$bin" run sim1 --until 1 --out ok2 --set grid_nx=5 --set grid_ny=5
+expect 0 "files written to ok/comparison" -- "$bin" plot ok ok2
+[ -f ok/comparison/compare_energy.gp ] && [ ! -e comparison ] ||
+  { echo "FAIL: comparison plots not in ok/comparison (or a stray ./comparison)"; failures=$((failures + 1)); }
+expect 0 "files written to ok/plots" -- "$bin" plot ok --log-energy --clock rain
+grep -q 'logy = 1' ok/plots/energy.gp && grep -q 'clock = "rain"' ok/plots/energy.gp ||
+  { echo "FAIL: --log-energy / --clock rain not in energy.gp"; failures=$((failures + 1)); }
+expect 2 "" -- "$bin" plot ok --clock wall
+echo "$((18 - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

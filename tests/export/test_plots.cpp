@@ -288,6 +288,67 @@ TEST_CASE("comparison overlays have one block per run", "[export][plots]") {
   CHECK(gp.find("title 'Sim 3'") != std::string::npos);
 }
 
+namespace {
+
+// The two ends of the script's `set yrange [A:B]`, in the order written.
+std::pair<double, double> y_range(const std::string& gp) {
+  const auto at = gp.find("set yrange [");
+  REQUIRE(at != std::string::npos);
+  const auto colon = gp.find(':', at);
+  const auto close = gp.find(']', at);
+  return {std::stod(gp.substr(at + 12, colon - at - 12)),
+          std::stod(gp.substr(colon + 1, close - colon - 1))};
+}
+
+}  // namespace
+
+TEST_CASE("by default the plots are oriented and clocked like the live view", "[export][plots]") {
+  const auto dir = test::scratch_dir("plots-like-screen");
+  test::write_run_folder(dir / "a");
+  test::write_run_folder(dir / "b");
+  const auto run = exporter::read_run_folder(dir / "a");
+  REQUIRE(!run.particles.empty());
+  double y_min = INFINITY, y_max = -INFINITY;
+  for (const auto& p : run.particles) {
+    y_min = std::min({y_min, p.y, p.y0});
+    y_max = std::max({y_max, p.y, p.y0});
+  }
+  REQUIRE(y_max > y_min);
+
+  SECTION("defaults: y grows downwards, time on the dynamics clock, intervals on the rain clock") {
+    const auto options = no_render(dir / "plots");
+    exporter::write_plots(run, options);
+    // The map draws y downwards: the range starts at the bottom (largest y) and covers all.
+    const auto [top, bottom] = y_range(test::read_all(options.out_dir / "positions.gp"));
+    CHECK(top > bottom);
+    CHECK(top >= y_max);
+    CHECK(bottom <= y_min);
+    for (const char* name : {"energy", "moving", "mean_velocity", "friction"}) {
+      INFO(name);
+      CHECK(test::read_all(options.out_dir / (std::string(name) + ".gp"))
+                .find("if (!exists(\"clock\")) clock = \"dynamics\"") != std::string::npos);
+    }
+    const std::string energy = test::read_all(options.out_dir / "energy.gp");
+    CHECK(energy.find("if (!exists(\"logy\")) logy = 0") != std::string::npos);
+    CHECK(test::read_all(options.out_dir / "trigger_intervals.gp").find("rain clock") !=
+          std::string::npos);
+
+    const auto compare = no_render(dir / "compare");
+    exporter::write_comparison({run, exporter::read_run_folder(dir / "b")}, {"A", "B"}, compare);
+    const auto [ctop, cbottom] = y_range(test::read_all(compare.out_dir / "compare_positions.gp"));
+    CHECK(ctop > cbottom);
+  }
+  SECTION("the rain clock and a log energy axis on request") {
+    auto options = no_render(dir / "plots-rain-log");
+    options.clock = exporter::Clock::kRain;
+    options.energy_log_y = true;
+    exporter::write_plots(run, options);
+    const std::string energy = test::read_all(options.out_dir / "energy.gp");
+    CHECK(energy.find("if (!exists(\"clock\")) clock = \"rain\"") != std::string::npos);
+    CHECK(energy.find("if (!exists(\"logy\")) logy = 1") != std::string::npos);
+  }
+}
+
 TEST_CASE("find_program searches a PATH list", "[export][gnuplot]") {
   const auto dir = test::scratch_dir("find-program");
   fs::create_directories(dir / "bin");
@@ -550,7 +611,7 @@ TEST_CASE("axes and .dat columns carry the run's units", "[export][plots][units]
     CHECK(header_has(energy_dat, "units: cgs (cm, g, s)"));
     const std::string positions = test::read_all(options.out_dir / "positions.gp");
     CHECK(positions.find("'x, downslope → [cm]'") != std::string::npos);
-    CHECK(positions.find("'y, across the slope [cm]'") != std::string::npos);
+    CHECK(positions.find("'y, across the slope, downwards ↓ [cm]'") != std::string::npos);
     CHECK(header_has(test::parse_dat(options.out_dir / "positions.dat"), "1:x0[cm] 2:y0[cm]"));
     CHECK(test::read_all(options.out_dir / "mean_velocity.gp")
               .find("'mean speed of moving particles [cm/s]'") != std::string::npos);
