@@ -104,9 +104,18 @@ Terminal::Terminal(const TerminalOptions& options) : saved_(std::make_unique<Sav
       mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED, nullptr);
       mouseinterval(0);
     }
-    tier_ = choose_tier(has_colors(), has_colors() ? (start_color(), COLORS) : 0, options.no_color);
+    // start_color() makes pair 0 white on black, which would paint a black background over a
+    // light terminal theme: under NO_COLOR it is never called (the terminal's own colours stay),
+    // and otherwise use_default_colors() gives pair 0 and colour -1 the terminal's own ones.
+    const bool no_color = options.no_color && *options.no_color;
+    const bool colours = !no_color && has_colors();
+    bool default_bg = false;
+    if (colours) {
+      start_color();
+      default_bg = use_default_colors() == OK;
+    }
+    tier_ = choose_tier(colours, colours ? COLORS : 0, options.no_color);
     if (tier_ != ColourTier::kNone) {
-      const bool default_bg = use_default_colors() == OK;
       for (int r = 0; r < static_cast<int>(Role::kCount); ++r) {
         const RoleColours c = role_colours(static_cast<Role>(r));
         short fg = tier_ == ColourTier::k256 ? c.fg256 : c.fg8;

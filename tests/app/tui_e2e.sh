@@ -8,10 +8,12 @@
 # step advances the step counter by exactly one and the dynamics clock by exactly dt = 0.01;
 # `:rain(0)` gives intensity 0; every view cycles and shows its legend (the water, pore-pressure
 # and both factor-of-safety views name their fixed bins, and the water legend does not change
-# while the run steps); `e` exports and new files appear in DIR; shrinking to 30 x 8 shows the
+# while the run steps); `e` exports: every plot's .dat and .gp and, with gnuplot, a real PNG,
+# all newer than the key press; shrinking to 30 x 8 shows the
 # size notice; 80 x 24 keeps the most important status lines; growing back restores the view;
 # `q` exits with status 0 and the terminal is restored (alternate screen off, cursor visible).
-# Then once more in the C locale with NO_COLOR: only ASCII on screen in every view, and SIGTERM
+# Then once more in the C locale with NO_COLOR: only ASCII on screen in every view, no colour
+# code (the terminal's own foreground and background stay), and SIGTERM
 # exits 143 with the terminal restored.
 # Exit 0 = pass, 1 = fail,
 # 77 = skipped (no tmux), for ctest's SKIP_RETURN_CODE.
@@ -181,20 +183,40 @@ tm send-keys -t "$T" V
 wait_for 'slope: at rest / moving' 3
 pass "all eight views cycle (v, Tab, V); the hydrology and FS legends name their fixed bins"
 
-# 6. Export: new files appear in the output folder.
+# 6. Export: this export writes every plot of the run so far into DIR/plots: each
+# .png with its .dat and .gp, each a real PNG (its 8-byte signature), all newer than the key press.
 mkdir -p "$OUT"
 touch "$WORK/before-export"
 sleep 1.1   # file times have a resolution of at most a second on some file systems
 tm send-keys -t "$T" e
-found=""
+# (water is skipped while no water has entered the soil, which depends on when the pause came)
+expected=(energy moving friction mean_velocity positions stability)
+newer() { [[ -f $1 && $1 -nt $WORK/before-export ]]; }
+done_export=""
 for ((i = 0; i < 600; i++)); do
-  found=$(find "$OUT" -type f -newer "$WORK/before-export" | head -n 5)
-  [[ -n $found ]] && break
+  done_export=1
+  for name in "${expected[@]}"; do newer "$OUT/plots/$name.gp" || done_export=""; done
+  [[ -n $done_export ]] && break
   sleep 0.05
 done
-[[ -n $found ]] || fail "export wrote nothing into $OUT"
-sleep 0.5
-pass "export wrote: $(find "$OUT" -type f -newer "$WORK/before-export" -printf '%P ' | head -c 300)"
+[[ -n $done_export ]] || fail "the export did not write ${expected[*]} (.gp) into $OUT/plots within 30 s"
+if command -v gnuplot >/dev/null; then
+  png_signature=$(printf '\x89PNG\r\n\x1a\n' | od -An -tx1)
+  for ((i = 0; i < 600; i++)); do
+    missing=""
+    for name in "${expected[@]}"; do newer "$OUT/plots/$name.png" || missing+=" $name"; done
+    [[ -z $missing ]] && break
+    sleep 0.05
+  done
+  [[ -z $missing ]] || fail "gnuplot is installed but the export rendered no PNG for:$missing"
+  sleep 0.5   # the last PNG may still be being written
+  for png in "$OUT"/plots/*.png; do
+    newer "$png" || fail "$png is left from before this export"
+    newer "${png%.png}.dat" && newer "${png%.png}.gp" || fail "$png without a new .dat and .gp"
+    [[ $(head -c 8 "$png" | od -An -tx1) == "$png_signature" ]] || fail "$png is not a PNG"
+  done
+fi
+pass "export: $(find "$OUT/plots" -type f -newer "$WORK/before-export" | wc -l) files in $OUT/plots"
 
 # 7. Too small, then back.
 tm resize-window -t "$T" -x 30 -y 8
@@ -231,6 +253,11 @@ tm respawn-pane -k -t "$T" "env NO_COLOR=1 LC_ALL=C TERM=tmux-256color $WORK/run
 wait_for 'status' 15
 screen | grep -q '+- slope: at rest / moving' || fail "no ASCII frame in the C locale"
 if screen | LC_ALL=C grep -q '[^ -~]'; then fail "non-ASCII output in the C locale"; fi
+# NO_COLOR keeps the terminal's own colours (a light projector theme stays light): no foreground
+# or background colour code, only the defaults 39 / 49 and attributes.
+colour_codes=$(tm capture-pane -e -p -t "$T" |
+  grep -oP '\e\[([0-9;]*;)?(3[0-8]|4[0-8]|9[0-7]|10[0-7])(;[0-9;]*)?m' | sort -u | cat -v | tr '\n' ' ' || true)
+[[ -z $colour_codes ]] || fail "NO_COLOR: colour codes on screen: $colour_codes"
 for ((k = 0; k < 8; k++)); do  # every view, back to the first
   tm send-keys -t "$T" v
   sleep 0.3
