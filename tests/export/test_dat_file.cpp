@@ -4,8 +4,13 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <cstdio>
+#include <sstream>
+#include <string>
+
 #include "export/dat_file.hpp"
 #include "export/gnuplot_script.hpp"
+#include "export/number_format.hpp"
 
 using namespace rainslide::exporter;
 
@@ -18,6 +23,57 @@ TEST_CASE("numbers are written so that they read back exactly", "[export][dat]")
   CHECK(format_number(NAN) == "NaN");
   CHECK(format_number(INFINITY) == "Inf");
   CHECK(format_number(-INFINITY) == "-Inf");
+}
+
+namespace {
+
+// The fewest significant digits printf needs for `v` to read back exactly: the independent
+// oracle of "shortest round-trip".
+int shortest_digits(double v) {
+  for (int p = 1; p <= 17; ++p) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*g", p, v);
+    if (std::strtod(buffer, nullptr) == v) return p;
+  }
+  return 17;
+}
+
+int significant_digits(const std::string& s) {
+  std::string mantissa = s.substr(0, s.find_first_of("eE"));
+  std::string digits;
+  for (const char c : mantissa)
+    if (c >= '0' && c <= '9') digits += c;
+  const auto first = digits.find_first_not_of('0');
+  if (first == std::string::npos) return 1;
+  digits = digits.substr(first);
+  // Trailing zeros of a whole number ("1500") are not significant digits of the shortest form.
+  if (mantissa.find('.') == std::string::npos) digits.erase(digits.find_last_not_of('0') + 1);
+  return static_cast<int>(digits.size());
+}
+
+}  // namespace
+
+TEST_CASE("CSV numbers are the shortest text that reads back to the same double",
+          "[export][csv]") {
+  const auto put = [](double v) {
+    std::ostringstream out;
+    rainslide::exporter::put_number(out, v);
+    return out.str();
+  };
+  CHECK(put(1.13) == "1.13");
+  CHECK(put(0.01) == "0.01");
+  CHECK(put(981) == "981");
+  // 113 steps of dt = 0.01 are not the double nearest 1.13: the exact clock needs 17 digits.
+  CHECK(113 * 0.01 != 1.13);
+  CHECK(put(113 * 0.01) == "1.1300000000000001");
+  for (const double v : {1.13, 113 * 0.01, 0.1 + 0.2, 1.0 / 3.0, 1e-300, -2.5e17, 5.74e-4,
+                         3.141592653589793, 1064.14, 1500.0, 0.009999999999990905}) {
+    INFO(v);
+    const std::string s = put(v);
+    CHECK(std::strtod(s.c_str(), nullptr) == v);         // bit-exact back
+    CHECK(significant_digits(s) == shortest_digits(v));  // and no longer than needed
+    CHECK(format_number(v) == s);                        // .dat and CSV agree
+  }
 }
 
 TEST_CASE("a DatFile has '#' headers - whitespace columns and two blank lines between blocks",

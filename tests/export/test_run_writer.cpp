@@ -1,6 +1,7 @@
 // The run writer's files read back and compared with the simulation they were written from:
 // particles.csv's water state, run.json's reading and units, the extended-XYZ properties.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -123,6 +124,35 @@ TEST_CASE("particles.csv carries each particle's saturation and pore pressure ra
     some_pressure = some_pressure || row.pore_pressure_ratio > 0;
   }
   CHECK(some_pressure);
+}
+
+TEST_CASE("timeseries.csv reads back bit for bit: the clocks, energy and water of each step",
+          "[export][writer]") {
+  const auto dir = test::scratch_dir("writer-timeseries");
+  engine::Simulation sim(small_slope("effective"));
+  exporter::RunWriterConfig config;
+  config.scenario = "sim1";
+  config.quiet_stride = 1;  // a row every step
+  exporter::RunWriter writer(dir, config, sim);
+  std::vector<engine::Observables> seen;
+  for (int k = 0; k < 150; ++k) {
+    sim.step();
+    writer.write_step(sim);
+    seen.push_back(sim.observables());
+  }
+  writer.finish(sim, "completed", "", 0);
+  const auto run = exporter::read_run_folder(dir);
+  REQUIRE(run.timeseries.size() >= seen.size());
+  for (const auto& o : seen) {
+    const auto row = std::find_if(run.timeseries.begin(), run.timeseries.end(),
+                                  [&](const auto& r) { return r.step == o.step; });
+    REQUIRE(row != run.timeseries.end());
+    INFO("step " << o.step);
+    CHECK(row->rain_time == o.rain_time);
+    CHECK(row->dynamics_time == o.dynamics_time);
+    CHECK(row->kinetic_energy == o.kinetic_energy);
+    CHECK(row->total_water == o.total_water);
+  }
 }
 
 TEST_CASE("run.json names the reading and the units, and reads back", "[export][writer]") {
