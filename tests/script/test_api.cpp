@@ -135,10 +135,9 @@ on_event("end", function(ev) say("end %d %s %d", ev.id, tostring(ev.ongoing), ev
   const auto& first = run.sim->events().front();
   REQUIRE(run.messages.size() >= 1);
   CHECK(run.messages[0] == "start 0 " + std::to_string(first.first_particle));
-  if (!first.ongoing()) {
-    REQUIRE(run.messages.size() >= 2);
-    CHECK(run.messages[1] == "end 0 false " + std::to_string(first.particles));
-  }
+  REQUIRE(!first.ongoing());  // 3000 steps are enough for the pile to come to rest or leave
+  REQUIRE(run.messages.size() >= 2);
+  CHECK(run.messages[1] == "end 0 false " + std::to_string(first.particles));
 }
 
 TEST_CASE("a lesson waits on the clock - on conditions and for steps") {
@@ -189,8 +188,27 @@ end))");
   std::snprintf(expected, sizeof expected, "%d %.17g %.17g %.17g %d %d %d", 3, o.rain_time,
                 o.dynamics_time, o.total_water, o.moving, o.left, 16);
   CHECK(run.messages.back() == expected);
-  CHECK(run.line("state.mean_static_friction") ==
-        run.line("string.format('%.10g', state.mean_static_friction)"));
+  // The slope's mean effective mu_s, computed here from the surface field under each particle:
+  // mu_s f(x, y) (1 - r_u) over the particles on the slope.
+  {
+    const auto& p = run.sim->particles();
+    const auto& surface = run.sim->surface();
+    const bool effective = run.sim->params().friction_driver ==
+                           rainslide::engine::FrictionDriver::kEffectiveStress;
+    double sum = 0;
+    int on_slope = 0;
+    for (int i = 0; i < p.size(); ++i) {
+      if (p.status[i] == rainslide::engine::ParticleStatus::kLeft) continue;
+      const double f = surface.friction_factor(surface.cell_x(p.x[i]), surface.cell_y(p.y[i]));
+      sum += f * (1 - (effective ? p.pore_pressure_ratio[i] : 0.0));
+      ++on_slope;
+    }
+    REQUIRE(on_slope == 16);
+    const double expected = run.sim->static_friction() * sum / on_slope;
+    const double got = std::stod(run.line("string.format('%.17g', state.mean_static_friction)"));
+    CHECK(got == Approx(expected).epsilon(1e-12));
+    CHECK(got != Approx(run.sim->static_friction()).epsilon(1e-9));  // the field is not uniform
+  }
   CHECK(std::stod(run.line("state.kinetic_energy")) == o.kinetic_energy);
   CHECK(std::stod(run.line("clock.dt")) == run.sim->params().dt);
 }
@@ -202,8 +220,12 @@ TEST_CASE("particle(id) gives position - velocity - masses - status and factor o
   const auto& p = run.sim->particles();
   CHECK(std::stod(run.line("particle(5).x")) == p.x[id]);
   CHECK(std::stod(run.line("particle(5).y")) == p.y[id]);
-  CHECK(run.line("particle(5).water") == run.line(std::string("string.format('%.10g', ") +
-                                                   "particle(5).total_mass - particle(5).mass)"));
+  // Water and masses against the engine's particle arrays; two steps of rain have wetted it.
+  REQUIRE(p.water[id] > 0);
+  CHECK(std::stod(run.line("string.format('%.17g', particle(5).water)")) == p.water[id]);
+  CHECK(std::stod(run.line("string.format('%.17g', particle(5).mass)")) == p.dry_mass[id]);
+  CHECK(std::stod(run.line("string.format('%.17g', particle(5).total_mass)")) ==
+        p.dry_mass[id] + p.water[id]);
   CHECK(run.line("particle(5).status") == "resting");
   CHECK(run.line("particle(5).moving") == "false");
   CHECK(std::abs(std::stod(run.line("particle(5).factor_of_safety")) - run.sim->factor_of_safety(id)) <
