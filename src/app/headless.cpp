@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -79,16 +80,16 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   const bool progress = !quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
-  std::size_t log_printed = 0;
+  std::size_t log_printed = 0;  // sequence number of the next line to print
   auto print_log = [&] {
     const auto& log = runner.log();
-    if (log_printed > log.size()) log_printed = 0;  // the log was trimmed
-    for (; log_printed < log.size(); ++log_printed) {
-      const auto& line = log[log_printed];
-      if (line.kind == LogLine::Kind::kEvent) continue;  // the catalog has them
+    for (log_printed = std::max(log_printed, log.first()); log_printed < log.end(); ++log_printed) {
+      const auto& line = log.at(log_printed);
+      // Events are in the catalog, details in DIR/log.txt.
+      if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
       if (progress) err << '\r' << std::string(100, ' ') << '\r';
-      (line.kind == LogLine::Kind::kError ? err : out)
-          << "[t = " << line.rain_time << "] " << line.text << '\n';
+      const bool problem = line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
+      (problem ? err : out) << "[t = " << line.rain_time << "] " << line.text << '\n';
     }
   };
   while (runner.step()) {

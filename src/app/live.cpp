@@ -3,6 +3,8 @@
 #include "app/live.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <string>
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -31,27 +33,32 @@ constexpr auto kMinChunk = std::chrono::milliseconds(4);
 constexpr auto kIdlePoll = std::chrono::milliseconds(15);
 constexpr auto kPausedRefresh = std::chrono::milliseconds(500);
 constexpr auto kWatchInterval = std::chrono::seconds(1);
-constexpr std::size_t kMaxLog = 500;
+constexpr std::size_t kViewLog = 5000;   // lines the view keeps for scrolling back
+constexpr std::size_t kLogWindow = 200;  // lines handed to a frame (more than any pane shows)
 
-const char* state_name(RunStatus status, bool paused) {
-  switch (status) {
-    case RunStatus::kRunning: return paused ? "paused" : "running";
-    case RunStatus::kCompleted: return "completed";
-    case RunStatus::kInterrupted: return "interrupted";
-    case RunStatus::kScriptError: return "script error";
-    case RunStatus::kNumericalError: return "numerical error";
-  }
-  return "?";
+// Rain intensities the i / I keys step through; above the last one I doubles.
+constexpr double kRainLadder[] = {0, 0.25, 0.5, 1, 2, 4, 8};
+constexpr double kSlopeStep = 1;  // [deg] per a / A
+
+// "paused" and "running" while the run is on, else its status ("script error" ...).
+std::string state_text(RunStatus status, bool paused) {
+  if (status == RunStatus::kRunning) return paused ? "paused" : "running";
+  std::string text = status_name(status);
+  std::replace(text.begin(), text.end(), '_', ' ');
+  return text;
 }
 
-tui::LogEntry::Kind log_kind(LogLine::Kind kind) {
-  switch (kind) {
-    case LogLine::Kind::kInfo: return tui::LogEntry::Kind::kInfo;
-    case LogLine::Kind::kScript: return tui::LogEntry::Kind::kScript;
-    case LogLine::Kind::kEvent: return tui::LogEntry::Kind::kEvent;
-    case LogLine::Kind::kError: return tui::LogEntry::Kind::kError;
+double next_rain(double now, bool up) {
+  if (up) {
+    for (const double rung : kRainLadder)
+      if (rung > now * (1 + 1e-12)) return rung;
+    return now * 2;
   }
-  return tui::LogEntry::Kind::kInfo;
+  if (now > kRainLadder[std::size(kRainLadder) - 1] * (1 + 1e-12)) return now / 2;
+  double below = 0;
+  for (const double rung : kRainLadder)
+    if (rung < now * (1 - 1e-12)) below = rung;
+  return below;
 }
 
 std::optional<std::filesystem::file_time_type> mtime(const std::filesystem::path& path) {
@@ -76,6 +83,7 @@ class LiveLoop {
     ui_.paused = options.start_paused;
     watched_mtime_ = mtime(options.scenario_file);
     note(tui::LogEntry::Kind::kInfo, "live view: ? for help, q to quit");
+    take_pause();  // the scenario's start may have failed or asked for a pause
   }
 
   int run() {
@@ -178,10 +186,7 @@ class LiveLoop {
       if (ui_.follow < p.size()) tui::update_track(ui_, p.x[ui_.follow], p.y[ui_.follow]);
     }
     ++steps_in_window_;
-    if (runner_->pause_requested()) {
-      ui_.paused = true;
-      note(tui::LogEntry::Kind::kInfo, "paused by the scenario (space resumes)");
-    }
+    take_pause();
     if (!more || runner_->status() != RunStatus::kRunning) {
       if (runner_->status() == RunStatus::kCompleted) note(tui::LogEntry::Kind::kInfo, "run completed");
       ui_.paused = true;
@@ -200,19 +205,37 @@ class LiveLoop {
     }
   }
 
+  // The view's notes go through the run's log, so DIR/log.txt has them too.
   void note(tui::LogEntry::Kind kind, std::string text) {
-    const double t = runner_ ? runner_->simulation().observables().rain_time : 0;
-    log_.push_back({kind, t, std::move(text)});
-    if (log_.size() > kMaxLog) log_.erase(log_.begin(), log_.begin() + static_cast<long>(kMaxLog / 5));
+    runner_->log(kind, std::move(text));
+    sync_log();
   }
 
+  // Copies the run's new lines (by sequence number: none skipped when the run's log drops old
+  // ones) into the view's log, without the details meant for log.txt only.
   void sync_log() {
-    const auto& lines = runner_->log();
-    for (; runner_log_seen_ < lines.size(); ++runner_log_seen_) {
-      const LogLine& l = lines[runner_log_seen_];
-      log_.push_back({log_kind(l.kind), l.rain_time, l.text});
+    const tui::LogBuffer& lines = runner_->log();
+    std::size_t added = 0;
+    for (runner_log_seen_ = std::max(runner_log_seen_, lines.first()); runner_log_seen_ < lines.end();
+         ++runner_log_seen_) {
+      const LogLine& l = lines.at(runner_log_seen_);
+      if (l.kind == LogLine::Kind::kDetail) continue;
+      log_.push(l);
+      ++added;
     }
-    if (log_.size() > kMaxLog) log_.erase(log_.begin(), log_.begin() + static_cast<long>(kMaxLog / 5));
+    // Scrolled back: keep the lines being read in place while new ones arrive.
+    if (ui_.log_scroll > 0) ui_.log_scroll = std::min(ui_.log_scroll + added, log_.size() - 1);
+  }
+
+  // Acts on a pause the run asked for (pause(), a script error).
+  void take_pause() {
+    switch (runner_->take_pause_request()) {
+      case PauseRequest::kNone: return;
+      case PauseRequest::kScript: note(tui::LogEntry::Kind::kInfo, "paused by the scenario (space resumes)"); break;
+      case PauseRequest::kScriptError: break;  // the runner said why and what to do
+    }
+    ui_.paused = true;
+    debt_ = 0;
   }
 
   // Returns an exit code when the input asks to quit.
@@ -229,6 +252,10 @@ class LiveLoop {
         else note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
         break;
       case tui::Request::kToggleRain: toggle_rain(); break;
+      case tui::Request::kRainUp:
+      case tui::Request::kRainDown: step_rain(r.request == tui::Request::kRainUp); break;
+      case tui::Request::kSlopeUp:
+      case tui::Request::kSlopeDown: step_slope(r.request == tui::Request::kSlopeUp ? kSlopeStep : -kSlopeStep); break;
       case tui::Request::kExport: export_now(); break;
       case tui::Request::kReload: reload(); break;
       case tui::Request::kRedraw: terminal_.force_redraw(); break;
@@ -239,6 +266,8 @@ class LiveLoop {
         } catch (const std::exception& e) {
           note(tui::LogEntry::Kind::kError, e.what());
         }
+        sync_log();
+        take_pause();
         break;
       case tui::Request::kSpeedChanged:
       case tui::Request::kPauseChanged:
@@ -267,6 +296,28 @@ class LiveLoop {
     }
   }
 
+  void step_rain(bool up) {
+    if (!running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
+    const double before = runner_->simulation().params().rain_intensity;
+    const double after = next_rain(before, up);
+    runner_->apply(engine::SetRainIntensity{after});
+    if (runner_->simulation().params().rain_intensity != after) return;  // rejected: logged
+    if (after > 0) rain_before_off_ = after;
+    note(tui::LogEntry::Kind::kInfo, "rain I = " + tui::format_number(after) + " (was " +
+                                         tui::format_number(before) +
+                                         "; I multiplies rain_rate, 0 = dry)");
+  }
+
+  void step_slope(double change) {
+    if (!running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
+    const double before = runner_->simulation().params().slope_angle;
+    const double after = before + change;
+    runner_->apply(engine::SetParam{"slope_angle", after});  // the path of set{slope_angle = ...}
+    if (runner_->simulation().params().slope_angle != after) return;  // rejected: logged
+    note(tui::LogEntry::Kind::kInfo, "slope angle " + tui::format_number(after) + " deg (was " +
+                                         tui::format_number(before) + " deg)");
+  }
+
   void export_now() {
     try {
       note(tui::LogEntry::Kind::kInfo,
@@ -282,7 +333,15 @@ class LiveLoop {
       note(tui::LogEntry::Kind::kInfo, "reload is not available in this session");
       return;
     }
-    watched_mtime_ = mtime(options_.scenario_file);
+    watched_mtime_ = mtime(options_.scenario_file);  // the next save is tried again
+    try {
+      // A file that does not load leaves the run on screen exactly as it was.
+      Runner::check(runner_->options());
+    } catch (const std::exception& e) {
+      note(tui::LogEntry::Kind::kError,
+           std::string("reload failed, the current run goes on: ") + e.what());
+      return;
+    }
     finish();  // flush the old run's files before the new run opens the folder
     try {
       std::unique_ptr<Runner> fresh = options_.make_runner();
@@ -294,6 +353,7 @@ class LiveLoop {
       tui::set_follow(ui_, -1);
       debt_ = 0;
       note(tui::LogEntry::Kind::kInfo, "reloaded " + runner_->scenario_name() + ", restarted at t = 0");
+      take_pause();  // its start may have failed
     } catch (const std::exception& e) {
       ui_.paused = true;
       note(tui::LogEntry::Kind::kError, std::string("reload failed: ") + e.what());
@@ -310,13 +370,18 @@ class LiveLoop {
     info.paused = ui_.paused;
     info.state = finished_ && runner_->status() == RunStatus::kRunning
                      ? "stopped"
-                     : state_name(runner_->status(), ui_.paused);
+                     : state_text(runner_->status(), ui_.paused);
     info.speed = ui_.speed();
     info.behind = tui::is_max_speed(ui_.speed()) ? 0 : debt_ / ui_.speed();
     info.steps_per_second = steps_per_second_;
     info.frames_per_second = stepping() ? frames_per_second_ : 0;  // paused: redraws on demand
-    const std::size_t shown = std::min<std::size_t>(log_.size(), 60);
-    info.log.assign(log_.end() - static_cast<long>(shown), log_.end());
+    // A window of the view's log ending log_scroll lines before the newest.
+    ui_.log_scroll = std::min(ui_.log_scroll, log_.empty() ? 0 : log_.size() - 1);
+    const std::size_t end = log_.end() - ui_.log_scroll;
+    const std::size_t begin = std::max(log_.first(), end > kLogWindow ? end - kLogWindow : 0);
+    for (std::size_t k = begin; k < end; ++k) info.log.push_back(log_.at(k));
+    info.log_older = begin - log_.first();
+    info.log_newer = ui_.log_scroll;
     tui::fill_snapshot(snapshot_, runner_->simulation(), std::move(info));
 
     const int w = terminal_.width(), h = terminal_.height();
@@ -345,8 +410,8 @@ class LiveLoop {
   tui::History history_;
   tui::Snapshot snapshot_;
   tui::CellBuffer buffer_;
-  std::vector<tui::LogEntry> log_;
-  std::size_t runner_log_seen_ = 0;
+  tui::LogBuffer log_{kViewLog};   // the view's log: every run's lines, reloads included
+  std::size_t runner_log_seen_ = 0;  // sequence number of the run's next line to copy
   double debt_ = 0;               // [sim time] owed to the requested speed
   bool finished_ = false;         // runner_->finish() was called
   double rain_before_off_ = 0;

@@ -117,6 +117,7 @@ int main(int argc, char** argv) {
               << "; run `rainslide` in a terminal for the live view)\n";
     return status;
   }
+  request.run.script_errors_pause = true;  // in class, a script error pauses the lesson
   auto runner = make_runner(request.run, exit_code);
   if (!runner) return exit_code;
   app::LiveOptions live;

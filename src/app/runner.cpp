@@ -14,8 +14,6 @@
 namespace rainslide::app {
 namespace {
 
-constexpr std::size_t kLogLimit = 100000;  // the UI keeps an index into the log: trim rarely
-
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -38,7 +36,19 @@ std::string preset_script(const std::string& name) {
   return code.str();
 }
 
-const char* status_text(RunStatus status) {
+// "[t = 12.5] error: text", continuation lines (tracebacks) indented.
+void write_log_line(std::ostream& out, const LogLine& line) {
+  out << "[t = " << line.rain_time << "] " << tui::kind_name(line.kind) << ": ";
+  for (const char c : line.text) {
+    out << c;
+    if (c == '\n') out << "    ";
+  }
+  out << '\n';
+}
+
+}  // namespace
+
+const char* status_name(RunStatus status) {
   switch (status) {
     case RunStatus::kRunning: return "running";
     case RunStatus::kCompleted: return "completed";
@@ -49,24 +59,39 @@ const char* status_text(RunStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The scenario of a run and its parameters after the overrides, validated.
+std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engine::Params& params) {
+  script::ScenarioOptions script_options;
+  script_options.lua_dir = options.lua_dir;
+  script_options.seed = options.seed;
+  script_options.reading = options.reading;
+  script_options.disable_failing_callbacks = options.script_errors_pause;
+  std::unique_ptr<script::Scenario> scenario =
+      is_script_path(options.scenario)
+          ? script::Scenario::load(options.scenario, script_options)
+          : script::Scenario::load_string(preset_script(options.scenario),
+                                          "(preset " + options.scenario + ")", script_options);
+  params = scenario->params();
+  for (const auto& [key, value] : options.overrides) engine::set_param_from_string(params, key, value);
+  if (options.seed) params.seed = *options.seed;
+  engine::validate(params);
+  return scenario;
+}
+
 }  // namespace
 
+void Runner::check(const RunOptions& options) {
+  engine::Params params;
+  load_scenario(options, params);
+}
+
 Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now_ns()) {
-  script::ScenarioOptions script_options;
-  script_options.lua_dir = options_.lua_dir;
-  script_options.seed = options_.seed;
-  script_options.reading = options_.reading;
-  if (is_script_path(options_.scenario))
-    scenario_ = script::Scenario::load(options_.scenario, script_options);
-  else
-    scenario_ = script::Scenario::load_string(preset_script(options_.scenario),
-                                              "(preset " + options_.scenario + ")", script_options);
+  engine::Params params;
+  scenario_ = load_scenario(options_, params);
   scenario_name_ = scenario_->name();
   reading_ = scenario_->reading();
-  engine::Params params = scenario_->params();
-  for (const auto& [key, value] : options_.overrides) engine::set_param_from_string(params, key, value);
-  if (options_.seed) params.seed = *options_.seed;
-  engine::validate(params);
   until_ = options_.until > 0 ? options_.until : scenario_->until();
   dynamics_limit_ = options_.dynamics_limit > 0 ? options_.dynamics_limit : 10 * until_ + 1000;
   if (!options_.initial_frames.empty())
@@ -78,13 +103,12 @@ Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now
     exporter::RunWriterConfig info{options_.scenario, options_.version,       until_,
                                    options_.quiet_stride, options_.frame_interval, reading_};
     writer_ = std::make_unique<exporter::RunWriter>(options_.out_dir, info, *simulation_);
+    log_file_.open(options_.out_dir / "log.txt");
   }
   try {
     scenario_->attach(*simulation_);
   } catch (const script::ScriptError& error) {
-    log(LogLine::Kind::kError, error.what());
-    if (!error.traceback().empty()) log(LogLine::Kind::kError, error.traceback());
-    finish(RunStatus::kScriptError);
+    script_error(error);
   }
 }
 
@@ -94,17 +118,51 @@ Runner::~Runner() {
 }
 
 void Runner::log(LogLine::Kind kind, std::string text) {
-  if (kind == LogLine::Kind::kError && last_error_.empty()) last_error_ = text;
-  if (log_.size() >= kLogLimit) log_.erase(log_.begin(), log_.begin() + kLogLimit / 4);
-  log_.push_back({simulation_ ? simulation_->observables().rain_time : 0, kind, std::move(text)});
+  LogLine line{kind, simulation_ ? simulation_->observables().rain_time : 0, std::move(text)};
+  if (log_file_.is_open()) {
+    write_log_line(log_file_, line);
+    log_file_.flush();  // an interrupted or crashed run keeps its log
+  }
+  log_.push(std::move(line));
+}
+
+void Runner::log_script_error(const script::ScriptError& error) {
+  ++script_errors_;
+  if (first_error_.empty()) first_error_ = error.what();
+  // The traceback first and the message last (as Python prints them), so that the newest line
+  // of a short log pane is the message. Frames of C code without a name say nothing.
+  std::string traceback;
+  std::istringstream lines(error.traceback());
+  for (std::string line; std::getline(lines, line);)
+    if (line != "\t[C]: in ?") traceback += (traceback.empty() ? "" : "\n") + line;
+  if (traceback.find('\n') != std::string::npos) log(LogLine::Kind::kError, traceback);
+  log(LogLine::Kind::kError, error.what());
+}
+
+void Runner::script_error(const script::ScriptError& error) {
+  log_script_error(error);
+  if (!options_.script_errors_pause) {
+    finish(RunStatus::kScriptError);
+    return;
+  }
+  pause_request_ = PauseRequest::kScriptError;
+  log(LogLine::Kind::kWarning,
+      "paused; the callback is disabled (:callbacks() lists it). Space resumes the rest.");
+}
+
+std::string Runner::run_message() const {
+  if (status_ == RunStatus::kScriptError || script_errors_ == 0) return first_error_;
+  // The run went on after pausing: not a failed run, but the errors are on record.
+  return std::to_string(script_errors_) + " script error" + (script_errors_ == 1 ? "" : "s") +
+         " (the run paused and went on); the first: " + first_error_;
 }
 
 double Runner::wall_seconds() const { return static_cast<double>(now_ns() - start_ns_) * 1e-9; }
 
-bool Runner::pause_requested() {
-  const bool requested = pause_requested_;
-  pause_requested_ = false;
-  return requested;
+PauseRequest Runner::take_pause_request() {
+  const PauseRequest request = pause_request_;
+  pause_request_ = PauseRequest::kNone;
+  return request;
 }
 
 void Runner::note_events() {
@@ -129,8 +187,15 @@ void Runner::note_events() {
 }
 
 void Runner::handle(const script::StepRequests& requests) {
-  for (const auto& message : requests.messages) log(LogLine::Kind::kScript, message);
-  if (requests.pause) pause_requested_ = true;
+  // Messages and errors in the order they happened.
+  std::size_t said = 0;
+  for (const auto& failure : requests.errors) {
+    for (; said < failure.after_messages && said < requests.messages.size(); ++said)
+      log(LogLine::Kind::kScript, requests.messages[said]);
+    script_error(failure.error);
+  }
+  for (; said < requests.messages.size(); ++said) log(LogLine::Kind::kScript, requests.messages[said]);
+  if (requests.pause && pause_request_ == PauseRequest::kNone) pause_request_ = PauseRequest::kScript;
   for (const auto& request : requests.exports) {
     if (request.kind == "plots") {
       log(LogLine::Kind::kInfo, export_now());
@@ -151,6 +216,7 @@ bool Runner::step() {
     simulation_->step();
   } catch (const engine::NumericalError& error) {
     log(LogLine::Kind::kError, std::string("numerical failure: ") + error.what());
+    if (first_error_.empty()) first_error_ = log_.back().text;
     finish(RunStatus::kNumericalError);
     return false;
   }
@@ -159,10 +225,7 @@ bool Runner::step() {
   try {
     handle(scenario_->after_step(*simulation_));
   } catch (const script::ScriptError& error) {
-    log(LogLine::Kind::kError, error.what());
-    if (!error.traceback().empty()) log(LogLine::Kind::kError, error.traceback());
-    finish(RunStatus::kScriptError);
-    return false;
+    script_error(error);  // without script_errors_pause: the run ends here
   }
   if (status_ != RunStatus::kRunning) return false;
   const auto& o = simulation_->observables();
@@ -179,7 +242,7 @@ void Runner::apply(const engine::Command& command) {
   try {
     simulation_->apply(command);
   } catch (const std::invalid_argument& error) {
-    log(LogLine::Kind::kInfo, std::string("rejected: ") + error.what());
+    log(LogLine::Kind::kWarning, std::string("rejected: ") + error.what());
   }
 }
 
@@ -187,7 +250,12 @@ void Runner::run_lua(const std::string& code) {
   try {
     handle(scenario_->run_line(*simulation_, code));
   } catch (const script::ScriptError& error) {
-    log(LogLine::Kind::kInfo, std::string("error: ") + error.what());  // the run goes on
+    // A mistake typed on the ':' line never ends the run, whatever the policy.
+    log_script_error(error);
+    if (options_.script_errors_pause) {
+      pause_request_ = PauseRequest::kScriptError;
+      log(LogLine::Kind::kWarning, "paused (space resumes)");
+    }
   }
 }
 
@@ -196,22 +264,33 @@ std::string Runner::export_now(ExportMode mode) {
   if (export_job_.valid()) return "export: the previous export is still running";
   try {
     // The folder read back must be complete: a snapshot writes particles.csv and run.json now.
-    writer_->snapshot(*simulation_, status_text(status_), "", wall_seconds());
+    writer_->snapshot(*simulation_, status_name(status_), run_message(), wall_seconds());
     auto data = std::make_shared<const exporter::RunData>(exporter::read_run_folder(writer_->dir()));
     exporter::PlotOptions plot_options;
     plot_options.out_dir = writer_->dir() / "plots";
-    auto plot = [data, plot_options]() -> std::string {
+    const std::filesystem::path log_file = writer_->dir() / "log.txt";
+    // Runs on the export thread: touches nothing of the runner.
+    auto plot = [data, plot_options, log_file]() -> ExportOutcome {
+      ExportOutcome out;
       try {
-        const exporter::PlotReport report = exporter::write_plots(*data, plot_options);
+        exporter::PlotReport report = exporter::write_plots(*data, plot_options);
         std::ostringstream m;
         m << "plots: " << report.written.size() << " files in " << plot_options.out_dir.string();
-        for (const auto& note : report.notes) m << "\n  note: " << note;
-        return m.str();
+        if (!report.notes.empty())
+          m << " (" << report.notes.size() << " note" << (report.notes.size() == 1 ? "" : "s")
+            << " in " << log_file.string() << ")";
+        out.summary = m.str();
+        out.notes = std::move(report.notes);
       } catch (const std::exception& error) {
-        return std::string("export failed: ") + error.what();
+        out.summary = std::string("export failed: ") + error.what();
       }
+      return out;
     };
-    if (mode == ExportMode::kWait) return plot();
+    if (mode == ExportMode::kWait) {
+      ExportOutcome outcome = plot();
+      for (auto& note : outcome.notes) log(LogLine::Kind::kDetail, "plot note: " + note);
+      return outcome.summary;
+    }
     export_job_ = std::async(std::launch::async, plot);
     return "exporting: data flushed in " + writer_->dir().string() + ", plots on their way to " +
            plot_options.out_dir.string();
@@ -223,7 +302,10 @@ std::string Runner::export_now(ExportMode mode) {
 void Runner::poll() {
   if (!export_job_.valid()) return;
   if (export_job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
-  log(LogLine::Kind::kInfo, export_job_.get());
+  ExportOutcome outcome = export_job_.get();
+  for (auto& note : outcome.notes) log(LogLine::Kind::kDetail, "plot note: " + note);
+  log(outcome.summary.rfind("export failed", 0) == 0 ? LogLine::Kind::kWarning : LogLine::Kind::kInfo,
+      outcome.summary);
 }
 
 void Runner::finish(RunStatus status) {
@@ -231,7 +313,7 @@ void Runner::finish(RunStatus status) {
   status_ = status;
   if (!writer_) return;
   try {
-    writer_->finish(*simulation_, status_text(status), last_error_, wall_seconds());
+    writer_->finish(*simulation_, status_name(status), run_message(), wall_seconds());
   } catch (const std::exception& error) {
     log(LogLine::Kind::kError, error.what());
   }

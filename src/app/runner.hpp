@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <fstream>
 #include <future>
 #include <memory>
 #include <optional>
@@ -12,9 +13,11 @@
 #include <vector>
 
 #include "engine/simulation.hpp"
+#include "tui/log.hpp"
 
 namespace rainslide::script {
 class Scenario;
+class ScriptError;
 struct StepRequests;
 }
 namespace rainslide::exporter {
@@ -37,16 +40,21 @@ struct RunOptions {
   std::filesystem::path initial_frames;  // start from the last frame of this .xyz instead
   std::filesystem::path lua_dir;      // the app's own Lua library (require looks there)
   std::string version = "unknown";    // recorded in every output
+  // false (headless): the first script error ends the run (kScriptError, exit 3). true (the
+  // live view): a script error pauses the run instead; the failing callback is disabled
+  // (callbacks() lists it) and the rest of the scenario goes on when the run resumes.
+  bool script_errors_pause = false;
 };
 
-// A line for the viewer: script messages, errors, event notices.
-struct LogLine {
-  double rain_time = 0;
-  enum class Kind { kInfo, kScript, kEvent, kError } kind = Kind::kInfo;
-  std::string text;
-};
+using LogLine = tui::LogEntry;  // the one log line type (tui/log.hpp)
 
 enum class RunStatus { kRunning, kCompleted, kInterrupted, kScriptError, kNumericalError };
+// "running", "completed", "interrupted", "script_error", "numerical_error": run.json's status;
+// the view shows it with spaces for the underscores.
+const char* status_name(RunStatus status);
+
+// Why the run asks the view to pause.
+enum class PauseRequest { kNone, kScript, kScriptError };
 
 class Runner {
  public:
@@ -56,21 +64,31 @@ class Runner {
   // Throws std::invalid_argument (bad parameter), script::ScriptError (bad script) or
   // std::runtime_error (unwritable folder) with a message naming the culprit.
   explicit Runner(RunOptions options);
+  // Loads and validates what the constructor would (the scenario's parse and top level, the
+  // overrides), without building the simulation or touching the output folder; throws the
+  // same errors. A reload checks the edited file with it before ending the old run.
+  static void check(const RunOptions& options);
   ~Runner();
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
   // One engine step plus the scenario's callbacks and the outputs. Returns false once the run
   // is over (horizon reached, or an error: see status()). Script and numerical errors do not
-  // throw: they end or pause the run with status() and a LogLine, outputs flushed.
+  // throw: they end the run (status(), outputs flushed) or, with script_errors_pause, ask for
+  // a pause (take_pause_request()); either way with error lines in the log.
   bool step();
   // Applies a command from the UI before the next step (same path as script commands).
   void apply(const engine::Command& command);
-  // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines.
+  // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines
+  // (and a pause request with script_errors_pause); the run goes on either way.
   void run_lua(const std::string& code);
+  // Adds a line to the log (and to DIR/log.txt when there is an output folder).
+  void log(LogLine::Kind kind, std::string text);
   void finish(RunStatus status);  // flush everything, write run.json; idempotent
   // Flushes the run folder and writes the plots into DIR/plots; returns a line for the viewer
-  // saying where they went (or why not: no output folder, gnuplot missing ...). Never throws.
+  // saying where they went (or why not: no output folder, gnuplot missing ...) and how many
+  // notes the fits and plots left; the notes themselves are kDetail lines (DIR/log.txt).
+  // Never throws.
   // kBackground returns at once after the folder is read back: fits and gnuplot run on another
   // thread (they take seconds on a long run) and the outcome arrives in log() through poll().
   enum class ExportMode { kWait, kBackground };
@@ -82,14 +100,20 @@ class Runner {
   [[nodiscard]] const RunOptions& options() const { return options_; }
   [[nodiscard]] double until() const { return until_; }
   [[nodiscard]] RunStatus status() const { return status_; }
-  [[nodiscard]] bool pause_requested();  // the scenario asked to pause; clears the request
-  [[nodiscard]] const std::vector<LogLine>& log() const { return log_; }
+  // The scenario asked to pause (pause(), or a script error with script_errors_pause); clears
+  // the request.
+  [[nodiscard]] PauseRequest take_pause_request();
+  // Bounded (the oldest lines go first); sequence numbers survive the trimming.
+  [[nodiscard]] const tui::LogBuffer& log() const { return log_; }
+  [[nodiscard]] std::size_t script_errors() const { return script_errors_; }
   [[nodiscard]] const std::string& scenario_name() const { return scenario_name_; }
   [[nodiscard]] std::uint64_t seed() const { return simulation_->params().seed; }
 
  private:
-  void log(LogLine::Kind kind, std::string text);
   void handle(const script::StepRequests& requests);
+  void script_error(const script::ScriptError& error);  // pauses or ends the run
+  void log_script_error(const script::ScriptError& error);
+  [[nodiscard]] std::string run_message() const;
   void note_events();
   double wall_seconds() const;
   RunOptions options_;
@@ -100,14 +124,20 @@ class Runner {
   std::unique_ptr<engine::Simulation> simulation_;
   std::unique_ptr<script::Scenario> scenario_;
   std::unique_ptr<exporter::RunWriter> writer_;
-  std::vector<LogLine> log_;
+  tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps all)
+  std::ofstream log_file_;          // DIR/log.txt: every line, details included
   RunStatus status_ = RunStatus::kRunning;
-  bool pause_requested_ = false;
-  std::string last_error_;          // the first error, for run.json
+  PauseRequest pause_request_ = PauseRequest::kNone;
+  std::string first_error_;         // the first error, for run.json
+  std::size_t script_errors_ = 0;   // script errors so far (each paused the run, or ended it)
   std::size_t events_noted_ = 0;    // events already announced in the log
   bool event_start_noted_ = false;
   std::int64_t start_ns_ = 0;
-  std::future<std::string> export_job_;  // a background export, if one is running
+  struct ExportOutcome {
+    std::string summary;             // one line for the screen
+    std::vector<std::string> notes;  // fit and plot notes: kDetail lines (log.txt only)
+  };
+  std::future<ExportOutcome> export_job_;  // a background export, if one is running
 };
 
 }  // namespace rainslide::app

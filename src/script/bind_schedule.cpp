@@ -1,5 +1,6 @@
 // Lua bindings for scheduling in simulation time: at, every, when, on_event, on_step, on_start,
 // and lessons (coroutines that wait: wait, wait_until, wait_event, wait_for).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -96,7 +97,7 @@ int add_handler(lua_State* L, std::vector<Handler> Context::*list, int fn) {
   Context& c = context(L);
   check_room(L, c);
   const int ref = anchor(L, fn);
-  if (!guarded(c, [&] { (c.*list).push_back({ref, site_of(L, fn)}); })) {
+  if (!guarded(c, [&] { (c.*list).push_back({ref, site_of(L, fn), {}}); })) {
     luaL_unref(L, LUA_REGISTRYINDEX, ref);
     return raise(L, c);
   }
@@ -202,6 +203,30 @@ int l_wait_for(lua_State* L) {
   return lua_yield(L, 0);
 }
 
+// callbacks(): one table per callback {kind, where = "file:line", state, error}; the prelude
+// gives the list a __tostring for the ':' line.
+int l_callbacks(lua_State* L) {
+  Context& c = context(L);
+  if (!guarded(c, [&] { c.listing = list_callbacks(c); })) return raise(L, c);
+  lua_createtable(L, static_cast<int>(std::min<std::size_t>(c.listing.size(), 1u << 20)), 0);
+  for (std::size_t k = 0; k < c.listing.size(); ++k) {
+    const CallbackInfo& info = c.listing[k];
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, info.kind.c_str());
+    lua_setfield(L, -2, "kind");
+    lua_pushfstring(L, "%s:%d", info.file.c_str(), info.line);
+    lua_setfield(L, -2, "where");
+    lua_pushstring(L, state_name(info.state));
+    lua_setfield(L, -2, "state");
+    if (!info.error.empty()) {
+      lua_pushstring(L, info.error.c_str());
+      lua_setfield(L, -2, "error");
+    }
+    lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+  }
+  return 1;
+}
+
 }  // namespace
 
 std::size_t ended_events(const std::vector<engine::EventRecord>& events) {
@@ -213,7 +238,8 @@ void open_schedule_api(lua_State* L, int base) {
       {"at", l_at},           {"every", l_every},         {"when", l_when},
       {"on_event", l_on_event}, {"on_step", l_on_step},   {"on_start", l_on_start},
       {"lesson", l_lesson},   {"wait", l_wait},           {"wait_until", l_wait_until},
-      {"wait_event", l_wait_event}, {"wait_for", l_wait_for}, {nullptr, nullptr}};
+      {"wait_event", l_wait_event}, {"wait_for", l_wait_for}, {"callbacks", l_callbacks},
+      {nullptr, nullptr}};
   lua_pushvalue(L, base);
   luaL_setfuncs(L, functions, 0);
   lua_pop(L, 1);

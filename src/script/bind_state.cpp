@@ -97,6 +97,27 @@ int read_field(lua_State* L, const Field (&fields)[N], const char* object) {
 }
 
 int l_clock_index(lua_State* L) { return read_field(L, kClockFields, "clock"); }
+
+// Every field as a list of {name, value} pairs, in the table's order.
+template <std::size_t N>
+int push_fields(lua_State* L, const Field (&fields)[N], const char* object) {
+  Context& c = context(L);
+  if (!c.sim) return luaL_error(L, "%s: the run has not started yet", object);
+  lua_createtable(L, static_cast<int>(N), 0);
+  for (std::size_t k = 0; k < N; ++k) {
+    lua_createtable(L, 2, 0);
+    lua_pushstring(L, fields[k].name);
+    lua_rawseti(L, -2, 1);
+    const double value = fields[k].read(*c.sim);
+    if (fields[k].integer)
+      lua_pushinteger(L, static_cast<lua_Integer>(value));
+    else
+      lua_pushnumber(L, value);
+    lua_rawseti(L, -2, 2);
+    lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+  }
+  return 1;
+}
 int l_state_index(lua_State* L) { return read_field(L, kStateFields, "state"); }
 
 void set_number(lua_State* L, const char* key, double value) {
@@ -376,6 +397,12 @@ int l_water(lua_State* L) {
 }
 
 }  // namespace
+
+int l_fields(lua_State* L) {
+  static const char* const kObjects[] = {"state", "clock", nullptr};
+  return luaL_checkoption(L, 1, nullptr, kObjects) == 0 ? push_fields(L, kStateFields, "state")
+                                                         : push_fields(L, kClockFields, "clock");
+}
 
 void push_api_object(lua_State* L, const char* name, const luaL_Reg* methods,
                      lua_CFunction index) {

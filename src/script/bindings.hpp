@@ -21,6 +21,9 @@ void require_simulation(lua_State* L, Context& c, const char* what);
 // top, or the methods), __newindex raising, __metatable "locked". Leaves it on the stack.
 void push_api_object(lua_State* L, const char* name, const luaL_Reg* methods,
                      lua_CFunction index);
+// raw.fields("state" | "clock"): every field of that object as {name, value} pairs, for the
+// prelude's formatter of ':' line results.
+int l_fields(lua_State* L);
 // The number of events that have ended (all but an ongoing last one).
 std::size_t ended_events(const std::vector<engine::EventRecord>& events);
 

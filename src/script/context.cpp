@@ -53,6 +53,11 @@ std::string nearest(std::string_view name, const std::vector<std::string_view>& 
   return engine::nearest_name(name, candidates);
 }
 
+void note_finished(Context& c, CallbackInfo info) {
+  if (c.finished.size() >= kFinishedKept) c.finished.pop_front();
+  c.finished.push_back(std::move(info));
+}
+
 Site site_of(lua_State* L, int idx) {
   lua_Debug ar;
   lua_pushvalue(L, idx);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -42,6 +43,7 @@ struct Timer {  // at() and every()
   double next = 0;      // [time] next due time
   bool done = false;
   Site site;
+  std::string failure;  // non-empty: it failed and is disabled (kept for callbacks())
 };
 
 struct Watch {  // when()
@@ -49,11 +51,13 @@ struct Watch {  // when()
   int action = LUA_NOREF;
   bool done = false;
   Site site;
+  std::string failure;  // as Timer::failure
 };
 
 struct Handler {  // on_start, on_step, on_event
   int ref = LUA_NOREF;
   Site site;
+  std::string failure;  // as Timer::failure
 };
 
 enum class Wait { kNotStarted, kTime, kEventStart, kEventEnd, kCondition, kFinished };
@@ -67,6 +71,7 @@ struct Lesson {  // lesson(): a coroutine resumed when its wait is over
   std::size_t events = 0;     // kEventStart / kEventEnd: count when the wait began
   int condition = LUA_NOREF;  // kCondition
   Site site;
+  std::string failure;  // as Timer::failure (the lesson is kFinished)
 };
 
 struct DeferredPaint {  // paint() at the top level, applied when the run starts
@@ -85,6 +90,7 @@ inline constexpr std::size_t kErrorHeadroom = 1u << 20;  // [bytes] lent while r
 inline constexpr std::size_t kMaxMessages = 1000;      // per call, so C++ memory stays bounded
 inline constexpr std::size_t kMaxMessageLength = 4096;
 inline constexpr std::size_t kMaxCallbacks = 100000;
+inline constexpr std::size_t kFinishedKept = 50;  // finished callbacks callbacks() still lists
 
 struct Context {
   Context() { error.reserve(1024); }
@@ -132,6 +138,7 @@ struct Context {
   std::vector<Handler> on_start, on_step, on_event_start, on_event_end;
   std::vector<Lesson> lessons;
   std::vector<DeferredPaint> paints;
+  std::deque<CallbackInfo> finished;  // the latest finished (or failed paint) entries, oldest first
   std::size_t events_started = 0;  // events whose start callbacks ran
   std::size_t events_ended = 0;    // leading events whose end callbacks ran
   int current_lesson = -1;         // index of the lesson being resumed
@@ -140,6 +147,7 @@ struct Context {
 
   std::string error;    // message for raise()
   std::string scratch;  // a path for require()
+  std::vector<CallbackInfo> listing;  // callbacks() builds its answer here, outside Lua calls
 
   [[nodiscard]] std::string display_name() const { return chunk_name.substr(1); }
   [[nodiscard]] std::size_t callback_count() const;
@@ -171,6 +179,12 @@ int raise(lua_State* L, Context& c);
 
 // The candidate closest to name.
 std::string nearest(std::string_view name, const std::vector<std::string_view>& candidates);
+
+// Every callback, as Scenario::callbacks() and callbacks() in Lua list them.
+std::vector<CallbackInfo> list_callbacks(const Context& c);
+
+// Remembers a finished callback for callbacks() (at most kFinishedKept of them).
+void note_finished(Context& c, CallbackInfo info);
 
 // Records where the function at stack index idx was defined (non-raising).
 Site site_of(lua_State* L, int idx);

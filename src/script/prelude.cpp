@@ -6,8 +6,8 @@ namespace rainslide::script {
 const char* const kPrelude = R"lua(
 local api, raw = ...
 local string, table, math, coroutine = api.string, api.table, api.math, api.coroutine
-local type, tostring, select, error, ipairs, next, rawget, getmetatable =
-      type, tostring, select, error, ipairs, next, rawget, getmetatable
+local type, tostring, select, error, ipairs, next, rawget, getmetatable, setmetatable =
+      type, tostring, select, error, ipairs, next, rawget, getmetatable, setmetatable
 local format, rep, concat, sort = string.format, string.rep, table.concat, table.sort
 local raw_pcall, raw_xpcall, raw_pairs = pcall, xpcall, pairs
 local co_resume, co_close = coroutine.resume, coroutine.close
@@ -114,34 +114,82 @@ api.hyetograph = function(rows)
   end
 end
 
--- The ':' line shows values like a REPL: tables shallowly, keys sorted.
+-- callbacks(): the list gets a readable form for the ':' line, one callback per line.
+local raw_callbacks = api.callbacks
+local callbacks_mt = { __tostring = function(list)
+  if #list == 0 then return "no callbacks registered" end
+  local lines = { format("%d callback%s (kind, defined at, state):", #list, #list == 1 and "" or "s") }
+  for i, cb in ipairs(list) do
+    local line = format("  %-16s %-24s %s", cb.kind, cb.where, cb.state)
+    if cb.error then line = line .. ": " .. cb.error end
+    lines[i + 1] = line
+  end
+  return concat(lines, "\n")
+end }
+api.callbacks = function() return setmetatable(raw_callbacks(), callbacks_mt) end
+
+-- The ':' line shows values like a REPL: tables shallowly, keys sorted; records (tables with
+-- names as keys, the state object) as "name = value" pairs, a few to a line, so that a
+-- particle or the state reads as a short block rather than one line filling the log.
+local state_object, clock_object, raw_fields = api.state, api.clock, raw.fields
+local kMaxItems, kLineWidth = 40, 72
 local show
+local function number_text(v, nested)
+  if v ~= floor(v) or v ~= v then return format(nested and "%.6g" or "%.10g", v) end
+  return tostring(v)
+end
+-- pairs: a list of {key text, value text}; several to a line, up to kLineWidth.
+local function show_pairs(pairs)
+  local lines, line = {}, ""
+  for _, p in ipairs(pairs) do
+    local item = p[1] .. " = " .. p[2]
+    if line ~= "" and #line + 2 + #item > kLineWidth then
+      lines[#lines + 1] = line
+      line = item
+    else
+      line = line == "" and item or line .. ", " .. item
+    end
+  end
+  if line ~= "" then lines[#lines + 1] = line end
+  return concat(lines, "\n")
+end
 local function show_table(t, depth)
   if depth > 1 then return "{...}" end
-  local parts, n = {}, 0
+  local mt = getmetatable(t)
+  if type(mt) == "table" and rawget(mt, "__tostring") then return tostring(t) end
+  local parts, named, n = {}, {}, 0
   local length = #t
   for i = 1, length do
     n = n + 1
-    if n > 20 then parts[n] = "..."; break end
+    if n > kMaxItems then parts[n] = "..."; break end
     parts[n] = show(t[i], depth + 1, true)
   end
-  if n <= 20 then
+  if n <= kMaxItems then
     for k, v in api.pairs(t) do
       if not (type(k) == "number" and k >= 1 and k <= length and floor(k) == k) then
         n = n + 1
-        if n > 20 then parts[n] = "..."; break end
+        if n > kMaxItems then named[#named + 1] = { "...", "" }; break end
         local key = type(k) == "string" and k:match("^[%a_][%w_]*$") and k or "[" .. show(k, depth + 1, true) .. "]"
-        parts[n] = key .. " = " .. show(v, depth + 1, true)
+        named[#named + 1] = { key, show(v, depth + 1, true) }
       end
     end
   end
+  if depth == 0 and length == 0 and #named > 4 then return show_pairs(named) end
+  for _, p in ipairs(named) do parts[#parts + 1] = p[2] == "" and p[1] or p[1] .. " = " .. p[2] end
   return "{" .. concat(parts, ", ") .. "}"
 end
 show = function(v, depth, nested)
   local tv = type(v)
+  if v == state_object or v == clock_object then
+    local named = {}
+    for i, p in ipairs(raw_fields(v == state_object and "state" or "clock")) do
+      named[i] = { p[1], show(p[2], depth + 1, true) }
+    end
+    return show_pairs(named)
+  end
   if tv == "table" then return show_table(v, depth) end
   if tv == "string" then return nested and format("%q", v) or v end
-  if tv == "number" and v ~= floor(v) then return format("%.10g", v) end
+  if tv == "number" then return number_text(v, nested) end
   return tostring(v)
 end
 return function(...)

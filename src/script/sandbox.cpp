@@ -331,6 +331,8 @@ int l_setup(lua_State* L) {
   lua_setfield(L, -2, "fatal");
   lua_pushcfunction(L, l_phase);
   lua_setfield(L, -2, "phase");
+  lua_pushcfunction(L, l_fields);
+  lua_setfield(L, -2, "fields");
   lua_call(L, 2, 1);
   c.format_ref = luaL_ref(L, LUA_REGISTRYINDEX);
 

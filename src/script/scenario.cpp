@@ -2,6 +2,7 @@
 #include "script/scenario.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "engine/param_table.hpp"
 #include "script/context.hpp"
@@ -44,13 +45,27 @@ Task make_task(TaskKind kind, int ref, const Site& site) {
   return task;
 }
 
+// A callback failed: it stays registered but disabled, with its error. Then the failure is
+// thrown (the run ends at the first error) or reported with the step's requests (the live
+// view pauses, the rest of the step's callbacks run).
+void fail_callback(Context& c, std::string& failure, const ScriptError& error) {
+  failure = error.what();
+  if (!c.options.disable_failing_callbacks) throw error;
+  c.pending.errors.push_back({error, c.pending.messages.size()});
+}
+
 void run_handlers(Context& c, std::vector<Handler> Context::*list, TaskKind kind,
                   std::size_t event) {
   const std::size_t count = (c.*list).size();  // handlers added now run from the next step
   for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
+    if (!(c.*list)[k].failure.empty()) continue;
     Task task = make_task(kind, (c.*list)[k].ref, (c.*list)[k].site);
     task.event = event;
-    run_task(c, task);
+    try {
+      run_task(c, task);
+    } catch (const ScriptError& error) {
+      fail_callback(c, (c.*list)[k].failure, error);  // indexed again: the list may have grown
+    }
   }
 }
 
@@ -71,7 +86,9 @@ void run_timers(Context& c) {
   // Due timers in order of due time, then of registration.
   std::vector<std::size_t> due;
   for (std::size_t k = 0; k < c.timers.size(); ++k)
-    if (!c.timers[k].done && reached(c, c.timers[k].clock, c.timers[k].next)) due.push_back(k);
+    if (!c.timers[k].done && c.timers[k].failure.empty() &&
+        reached(c, c.timers[k].clock, c.timers[k].next))
+      due.push_back(k);
   std::stable_sort(due.begin(), due.end(),
                    [&](std::size_t a, std::size_t b) { return c.timers[a].next < c.timers[b].next; });
   for (const std::size_t k : due) {
@@ -93,20 +110,28 @@ void run_timers(Context& c) {
       continue;
     }
     Task task = make_task(TaskKind::kCall, ref, site);
-    run_task(c, task);
+    try {
+      run_task(c, task);
+    } catch (const ScriptError& error) {
+      fail_callback(c, c.timers[k].failure, error);
+    }
   }
 }
 
 void run_watches(Context& c) {
   const std::size_t count = c.watches.size();
   for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
-    if (c.watches[k].done) continue;
+    if (c.watches[k].done || !c.watches[k].failure.empty()) continue;
     Task condition = make_task(TaskKind::kCondition, c.watches[k].condition, c.watches[k].site);
-    run_task(c, condition);
-    if (!condition.truthy) continue;
-    c.watches[k].done = true;
-    Task action = make_task(TaskKind::kCall, c.watches[k].action, c.watches[k].site);
-    run_task(c, action);
+    try {
+      run_task(c, condition);
+      if (!condition.truthy) continue;
+      c.watches[k].done = true;
+      Task action = make_task(TaskKind::kCall, c.watches[k].action, c.watches[k].site);
+      run_task(c, action);
+    } catch (const ScriptError& error) {
+      fail_callback(c, c.watches[k].failure, error);
+    }
   }
 }
 
@@ -131,33 +156,71 @@ bool lesson_ready(Context& c, std::size_t k) {
   return false;
 }
 
-void run_lessons(Context& c) {
-  const std::size_t count = c.lessons.size();
-  for (std::size_t k = 0; k < count && !c.pending.stop; ++k) {
-    if (c.lessons[k].wait == Wait::kFinished) continue;
-    if (!lesson_ready(c, k)) continue;
-    resume_lesson(c, k);
+// A lesson whose code failed ends there (a coroutine cannot go on after an error).
+void fail_lesson(Context& c, std::size_t k, const ScriptError& error) {
+  Lesson& lesson = c.lessons[k];
+  lesson.wait = Wait::kFinished;
+  if (lesson.condition != LUA_NOREF) luaL_unref(c.L, LUA_REGISTRYINDEX, lesson.condition);
+  lesson.condition = LUA_NOREF;
+  if (lesson.thread_ref != LUA_NOREF) luaL_unref(c.L, LUA_REGISTRYINDEX, lesson.thread_ref);
+  lesson.thread_ref = LUA_NOREF;
+  lesson.thread = nullptr;
+  fail_callback(c, lesson.failure, error);
+}
+
+void start_or_resume(Context& c, std::size_t k) {
+  try {
+    if (lesson_ready(c, k)) resume_lesson(c, k);
+  } catch (const ScriptError& error) {
+    fail_lesson(c, k, error);
   }
 }
 
-// Drops finished one-shot entries (their functions are released).
+void run_lessons(Context& c) {
+  const std::size_t count = c.lessons.size();
+  for (std::size_t k = 0; k < count && !c.pending.stop; ++k)
+    if (c.lessons[k].wait != Wait::kFinished) start_or_resume(c, k);
+}
+
+std::string timer_kind(const Timer& t) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s(%g%s)", t.interval > 0 ? "every" : "at",
+                t.interval > 0 ? t.interval : t.next, t.clock == Clock::kDynamics ? ", dynamics" : "");
+  return text;
+}
+
+CallbackInfo info(std::string kind, const Site& site, const std::string& failure, bool done) {
+  using State = CallbackInfo::State;
+  const State state = !failure.empty() ? State::kDisabled : done ? State::kDone : State::kActive;
+  return {std::move(kind), site.file, site.line, state, failure};
+}
+
+// Drops finished one-shot entries (their functions are released; callbacks() remembers the
+// latest). Failed ones stay, disabled, so callbacks() lists them with their error.
 void compact(Context& c) {
   auto timer_done = [&](const Timer& t) {
-    if (t.done && t.ref != LUA_NOREF) luaL_unref(c.L, LUA_REGISTRYINDEX, t.ref);
-    return t.done;
+    if (!t.done || !t.failure.empty()) return false;
+    if (t.ref != LUA_NOREF) {
+      luaL_unref(c.L, LUA_REGISTRYINDEX, t.ref);
+      note_finished(c, info(timer_kind(t), t.site, "", true));
+    }
+    return true;
   };
   c.timers.erase(std::remove_if(c.timers.begin(), c.timers.end(), timer_done), c.timers.end());
   auto watch_done = [&](const Watch& w) {
-    if (w.done) {
-      luaL_unref(c.L, LUA_REGISTRYINDEX, w.condition);
-      luaL_unref(c.L, LUA_REGISTRYINDEX, w.action);
-    }
-    return w.done;
+    if (!w.done || !w.failure.empty()) return false;
+    luaL_unref(c.L, LUA_REGISTRYINDEX, w.condition);
+    luaL_unref(c.L, LUA_REGISTRYINDEX, w.action);
+    note_finished(c, info("when", w.site, "", true));
+    return true;
   };
   c.watches.erase(std::remove_if(c.watches.begin(), c.watches.end(), watch_done), c.watches.end());
-  c.lessons.erase(std::remove_if(c.lessons.begin(), c.lessons.end(),
-                                 [](const Lesson& l) { return l.wait == Wait::kFinished; }),
-                  c.lessons.end());
+  auto lesson_done = [&](const Lesson& l) {
+    if (l.wait != Wait::kFinished || !l.failure.empty()) return false;
+    note_finished(c, info("lesson", l.site, "", true));
+    return true;
+  };
+  c.lessons.erase(std::remove_if(c.lessons.begin(), c.lessons.end(), lesson_done), c.lessons.end());
 }
 
 std::unique_ptr<Context> make_context(const ScenarioOptions& options, std::string chunk_name) {
@@ -185,6 +248,33 @@ void run_top_level(Context& c) {
 }
 
 }  // namespace
+
+const char* state_name(CallbackInfo::State state) {
+  switch (state) {
+    case CallbackInfo::State::kActive: return "active";
+    case CallbackInfo::State::kDisabled: return "disabled";
+    case CallbackInfo::State::kDone: return "done";
+  }
+  return "?";
+}
+
+std::vector<CallbackInfo> list_callbacks(const Context& c) {
+  std::vector<CallbackInfo> out;
+  const bool started = c.phase == Phase::kRunning;
+  for (const Timer& t : c.timers)
+    if (t.ref != LUA_NOREF) out.push_back(info(timer_kind(t), t.site, t.failure, t.done));
+  for (const Watch& w : c.watches) out.push_back(info("when", w.site, w.failure, w.done));
+  for (const Handler& h : c.on_start) out.push_back(info("on_start", h.site, h.failure, started));
+  for (const Handler& h : c.on_step) out.push_back(info("on_step", h.site, h.failure, false));
+  for (const Handler& h : c.on_event_start)
+    out.push_back(info("on_event(start)", h.site, h.failure, false));
+  for (const Handler& h : c.on_event_end)
+    out.push_back(info("on_event(end)", h.site, h.failure, false));
+  for (const Lesson& l : c.lessons)
+    out.push_back(info("lesson", l.site, l.failure, l.wait == Wait::kFinished));
+  out.insert(out.end(), c.finished.begin(), c.finished.end());
+  return out;
+}
 
 Scenario::Scenario(std::unique_ptr<Context> context) : context_(std::move(context)) {}
 Scenario::~Scenario() = default;
@@ -216,6 +306,8 @@ engine::Params Scenario::params() const {
   return p;
 }
 
+std::vector<CallbackInfo> Scenario::callbacks() const { return list_callbacks(*context_); }
+
 std::string Scenario::name() const { return context_->name; }
 double Scenario::until() const { return context_->until; }
 std::string Scenario::reading() const { return context_->reading; }
@@ -231,13 +323,21 @@ void Scenario::attach(engine::Simulation& sim) {
   for (const DeferredPaint& paint : paints) {
     Task task = make_task(TaskKind::kPaint, paint.ref, paint.site);
     task.field = paint.field;
-    run_task(c, task);
+    std::string failure;
+    try {
+      run_task(c, task);
+    } catch (const ScriptError& error) {
+      luaL_unref(c.L, LUA_REGISTRYINDEX, paint.ref);
+      note_finished(c, info("paint", paint.site, error.what(), true));
+      fail_callback(c, failure, error);
+      continue;
+    }
     luaL_unref(c.L, LUA_REGISTRYINDEX, paint.ref);
   }
   run_handlers(c, &Context::on_start, TaskKind::kCall, 0);
   const std::size_t count = c.lessons.size();
   for (std::size_t k = 0; k < count; ++k)
-    if (c.lessons[k].wait == Wait::kNotStarted) resume_lesson(c, k);
+    if (c.lessons[k].wait == Wait::kNotStarted) start_or_resume(c, k);
   compact(c);
 }
 

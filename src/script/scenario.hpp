@@ -29,6 +29,11 @@ struct ScenarioOptions {
   // Overrides the script's reading of the paper (scenario{ reading = ... }); empty: the script's,
   // else the default one (engine::kDefaultReading).
   std::string reading;
+  // false: after_step() and attach() throw on the first failing callback (a headless run ends
+  // there). true: the failing callback is disabled (kept, listed by callbacks(), never run
+  // again), its error comes back in StepRequests::errors and the rest of the step's callbacks
+  // run (the live view pauses and the lesson goes on).
+  bool disable_failing_callbacks = false;
 };
 
 struct ExportRequest {
@@ -36,13 +41,32 @@ struct ExportRequest {
   std::string name;  // as the script gave it (letters, digits, '_', '-', '.'); may be empty
 };
 
+// A callback that failed and was disabled (ScenarioOptions::disable_failing_callbacks).
+struct CallbackFailure {
+  ScriptError error;
+  std::size_t after_messages = 0;  // how many of StepRequests::messages came before it
+};
+
 // What the script asked of the app since the last call, in order.
 struct StepRequests {
   std::vector<std::string> messages;  // say()/print() output and ':' line results
+  std::vector<CallbackFailure> errors;  // only with disable_failing_callbacks
   bool pause = false;                 // pause()
   std::vector<ExportRequest> exports; // export.csv() / export.plots()
   bool stop = false;                  // stop(): end the run
 };
+
+// One registered callback, as callbacks() lists it.
+struct CallbackInfo {
+  enum class State { kActive, kDisabled, kDone };
+  std::string kind;   // "at(12)", "every(5)", "when", "on_step", "on_start", "on_event(start)",
+                      // "lesson", "paint"
+  std::string file;   // where its function was defined
+  int line = 0;
+  State state = State::kActive;
+  std::string error;  // kDisabled: "file:line: message" of the failure
+};
+const char* state_name(CallbackInfo::State state);  // "active", "disabled", "done"
 
 class Scenario {
  public:
@@ -70,13 +94,17 @@ class Scenario {
 
   // The simulation now exists (built from params(), possibly with overrides): applies paint()
   // calls made at the top level, runs on_start callbacks and starts lessons up to their first
-  // wait. Requests they make are returned by the next after_step(). Throws ScriptError.
+  // wait. Requests they make are returned by the next after_step(). Throws ScriptError
+  // (unless disable_failing_callbacks: then failures come with the next after_step()).
   void attach(engine::Simulation& sim);
   // Call after every engine step: runs everything due, in this order: on_event callbacks
   // (starts, then ends), at/every timers in time order, when() conditions, on_step callbacks,
-  // lessons whose wait is over. Throws ScriptError on the first failing callback; the rest of
-  // that step's callbacks are skipped and requests made so far come with the next call.
+  // lessons whose wait is over. A failing callback is disabled; without
+  // disable_failing_callbacks it throws ScriptError, the rest of that step's callbacks are
+  // skipped and requests made so far come with the next call.
   StepRequests after_step(engine::Simulation& sim);
+  // Every callback still registered (active or disabled), then the most recent finished ones.
+  [[nodiscard]] std::vector<CallbackInfo> callbacks() const;
   // Runs one line of Lua (the UI's ':' line) in the scenario's environment; an expression's
   // value comes back as a message. Throws ScriptError (file "(console)").
   StepRequests run_line(engine::Simulation& sim, const std::string& code);

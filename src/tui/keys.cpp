@@ -8,6 +8,10 @@ namespace rainslide::tui {
 namespace {
 using A = Action;
 namespace k = keys;
+// Keys that do one thing in two directions share a help line.
+constexpr std::string_view kRainHelp = "rain intensity up / down (0 0.25 0.5 1 2 4 8, then x2)";
+constexpr std::string_view kSlopeHelp = "slope angle +1 / -1 deg";
+constexpr std::string_view kScrollHelp = "log: back / forward a page, oldest / newest (live)";
 constexpr std::array kTable{
     KeyBinding{'q', "q", "quit (the run's files are flushed)", A::kQuit},
     KeyBinding{'?', "?", "this help", A::kHelp},
@@ -20,6 +24,10 @@ constexpr std::array kTable{
     KeyBinding{'=', "=", "faster (more sim time per second)", A::kFaster},
     KeyBinding{'-', "-", "slower", A::kSlower},
     KeyBinding{'r', "r", "rain on / off", A::kToggleRain},
+    KeyBinding{'I', "I", kRainHelp, A::kRainUp},
+    KeyBinding{'i', "i", kRainHelp, A::kRainDown},
+    KeyBinding{'A', "A", kSlopeHelp, A::kSlopeUp},
+    KeyBinding{'a', "a", kSlopeHelp, A::kSlopeDown},
     KeyBinding{'v', "v", "next view", A::kNextView},
     KeyBinding{k::kTab, "Tab", "next view", A::kNextView},
     KeyBinding{'V', "V", "previous view", A::kPreviousView},
@@ -38,6 +46,13 @@ constexpr std::array kTable{
     KeyBinding{'f', "f", "follow a moving particle / stop (or click one)", A::kFollow},
     KeyBinding{'e', "e", "export data and plots now", A::kExport},
     KeyBinding{'R', "R", "reload the scenario file and restart", A::kReload},
+    KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
+    KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
+    KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},
+    KeyBinding{']', "]", kScrollHelp, A::kLogNewer},
+    KeyBinding{k::kHome, "Home", kScrollHelp, A::kLogOldest},
+    KeyBinding{k::kEnd, "End", kScrollHelp, A::kLogLive},
+    KeyBinding{'L', "L", "big log over the map / back", A::kLogExpand},
     KeyBinding{k::kCtrlL, "C-l", "redraw the screen", A::kRedraw},
     KeyBinding{':', ":", "Lua line, e.g. :rain(0)  (Up/Down: history)", A::kCommandLine},
 };
@@ -53,11 +68,10 @@ std::optional<Action> action_for(Key key) {
 
 std::vector<HelpLine> help_lines() {
   std::vector<HelpLine> out;
-  std::vector<Action> seen;
   for (const KeyBinding& b : kTable) {
     bool merged = false;
-    for (std::size_t i = 0; i < seen.size(); ++i) {
-      if (seen[i] == b.action) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (out[i].description == b.description) {
         out[i].keys.push_back(' ');
         out[i].keys.append(b.name);
         merged = true;
@@ -65,7 +79,6 @@ std::vector<HelpLine> help_lines() {
       }
     }
     if (merged) continue;
-    seen.push_back(b.action);
     out.push_back({std::string(b.name), std::string(b.description)});
   }
   return out;

@@ -31,6 +31,15 @@ enum class Action {
   kFaster,
   kSlower,
   kToggleRain,
+  kRainUp,
+  kRainDown,
+  kSlopeUp,
+  kSlopeDown,
+  kLogOlder,
+  kLogNewer,
+  kLogOldest,
+  kLogLive,
+  kLogExpand,
   kNextView,
   kPreviousView,
   kPanLeft,
@@ -57,7 +66,8 @@ struct KeyBinding {
 std::span<const KeyBinding> key_table();
 std::optional<Action> action_for(Key key);
 
-// Help text generated from the table: one line per action, its keys joined ("? F1").
+// Help text generated from the table: one line per description, its keys joined ("? F1";
+// "I i" for the two directions of the rain intensity).
 struct HelpLine {
   std::string keys;
   std::string description;

@@ -296,13 +296,13 @@ std::vector<std::string> wrap_text(std::string_view text, int width, int indent)
   return out;
 }
 
-void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log, const Glyphs& g) {
-  draw_box(buf, box, "log", g);
+void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log, const Glyphs& g,
+              std::size_t older, std::size_t newer) {
   const Rect in = box.inner();
-  if (in.empty()) return;
   // Newest at the bottom; walk back from the newest entry until the pane is full.
+  std::size_t drawn = 0;
   int y = in.y + in.h - 1;
-  for (auto it = log.rbegin(); it != log.rend() && y >= in.y; ++it) {
+  for (auto it = log.rbegin(); it != log.rend() && y >= in.y && !in.empty(); ++it, ++drawn) {
     const LogEntry& e = *it;
     char mark = '-';
     Style style{Role::kInfo, kNone};
@@ -310,7 +310,9 @@ void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log
       case LogEntry::Kind::kInfo: break;
       case LogEntry::Kind::kScript: mark = '>'; style = {Role::kScript, kNone}; break;
       case LogEntry::Kind::kEvent: mark = '*'; style = {Role::kEvent, kNone}; break;
+      case LogEntry::Kind::kWarning: mark = '!'; style = {Role::kWarn, kNone}; break;
       case LogEntry::Kind::kError: mark = '!'; style = {Role::kError, kBold}; break;
+      case LogEntry::Kind::kDetail: mark = '.'; break;
     }
     std::string line(1, mark);
     line += ' ';
@@ -321,6 +323,25 @@ void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log
     for (auto r = rows.rbegin(); r != rows.rend() && y >= in.y; ++r, --y)
       buf.text(in.x, y, *r, style, in.w, !g.unicode);
   }
+  // Scrolled back: say how much is above and below, so nobody mistakes it for the live log.
+  std::string title = "log", footer;
+  if (newer > 0) {
+    const std::size_t above = older + (log.size() - std::min(drawn, log.size()));
+    title += (g.unicode ? "  \u2191 " : "  ^ ") + std::to_string(above) + " older";
+    footer = (g.unicode ? "\u2193 " : "v ") + std::to_string(newer) + " newer, End: live";
+  }
+  draw_box(buf, box, title, g, footer);
+}
+
+Rect log_overlay_rect(const Layout& layout) {
+  const int top = layout.header.y + layout.header.h;
+  return {0, top, layout.width, std::max(0, layout.footer.y - top)};
+}
+
+void draw_log_overlay(CellBuffer& buf, const Layout& layout, const RunInfo& run, const Glyphs& g) {
+  const Rect box = log_overlay_rect(layout);
+  buf.fill(box, U' ', {Role::kOverlay, kNone});
+  draw_log(buf, box, run.log, g, run.log_older, run.log_newer);
 }
 
 void draw_footer(CellBuffer& buf, const Rect& r, const UiState& ui, const Glyphs& g) {

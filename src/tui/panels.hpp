@@ -8,6 +8,7 @@
 #include "tui/cell_buffer.hpp"
 #include "tui/glyphs.hpp"
 #include "tui/history.hpp"
+#include "tui/layout.hpp"
 #include "tui/snapshot.hpp"
 #include "tui/ui_state.hpp"
 #include "tui/views.hpp"
@@ -53,7 +54,13 @@ void draw_chart(CellBuffer& buf, const Rect& box, const History& history, const 
 // the text start new lines.
 std::vector<std::string> wrap_text(std::string_view text, int width, int indent);
 
-void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log, const Glyphs& glyphs);
+// The log pane: the newest of `log` at the bottom. When scrolled back (newer > 0) the borders
+// say how many lines are above (older: kept but not in `log`) and below.
+void draw_log(CellBuffer& buf, const Rect& box, const std::vector<LogEntry>& log, const Glyphs& glyphs,
+              std::size_t older = 0, std::size_t newer = 0);
+// The big log (L): everything between the header and the footer.
+Rect log_overlay_rect(const Layout& layout);
+void draw_log_overlay(CellBuffer& buf, const Layout& layout, const RunInfo& run, const Glyphs& glyphs);
 
 // Key hints, or the ':' line with its cursor.
 void draw_footer(CellBuffer& buf, const Rect& rect, const UiState& ui, const Glyphs& glyphs);

@@ -83,8 +83,9 @@ Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, Histor
   draw_legend(buf, layout.legend, legend(ui.view, s, scale, g, ui.follow >= 0), view_name(ui.view),
               legend_note(ui.view, s), g);
   draw_chart(buf, layout.chart, history, s, g);
-  draw_log(buf, layout.log, s.run.log, g);
+  draw_log(buf, layout.log, s.run.log, g, s.run.log_older, s.run.log_newer);
   draw_footer(buf, layout.footer, ui, g);
+  if (ui.log_expanded) draw_log_overlay(buf, layout, s.run, g);
   if (ui.help) draw_help(buf, g);
   return layout;
 }

@@ -8,6 +8,7 @@
 #include "engine/observables.hpp"
 #include "engine/params.hpp"
 #include "engine/particles.hpp"
+#include "tui/log.hpp"
 
 namespace rainslide::engine {
 class Simulation;
@@ -17,12 +18,6 @@ namespace rainslide::tui {
 
 using engine::Real;
 
-// A line of the log pane (script messages, errors, events, UI notes).
-struct LogEntry {
-  enum class Kind { kInfo, kScript, kEvent, kError } kind = Kind::kInfo;
-  double rain_time = 0;  // [time]
-  std::string text;
-};
 
 // What the live loop knows that the simulation does not.
 struct RunInfo {
@@ -35,7 +30,9 @@ struct RunInfo {
   double behind = 0;         // [s of real time] how far the simulation lags the requested speed
   double steps_per_second = 0;  // achieved, over the last second
   double frames_per_second = 0; // redraws over the last second (0: not measured yet)
-  std::vector<LogEntry> log;    // most recent last
+  std::vector<LogEntry> log;    // the lines the log pane may show, most recent last (never kDetail)
+  std::size_t log_older = 0;    // lines kept before those in `log` (scrolled out at the top)
+  std::size_t log_newer = 0;    // lines after those in `log` (the view is scrolled back)
 };
 
 struct Snapshot {

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tui/map.hpp"
+#include "tui/panels.hpp"
 
 namespace rainslide::tui {
 
@@ -122,6 +123,22 @@ int choose_particle(const Snapshot& s, const MapTransform& t) {
   return best;
 }
 
+// Scrolls by a page of the pane on screen (lines, counting a wrapped line once), within the
+// lines kept.
+void scroll_log(UiState& ui, Action action, const Snapshot& s, const Layout& layout) {
+  const std::size_t total = s.run.log_older + s.run.log.size() + s.run.log_newer;
+  const Rect pane = ui.log_expanded ? log_overlay_rect(layout) : layout.log;
+  const auto page = static_cast<std::size_t>(std::max(1, pane.inner().h - 1));
+  std::size_t scroll = ui.log_scroll;
+  switch (action) {
+    case Action::kLogOlder: scroll += page; break;
+    case Action::kLogNewer: scroll = scroll > page ? scroll - page : 0; break;
+    case Action::kLogOldest: scroll = total; break;
+    default: scroll = 0; break;
+  }
+  ui.log_scroll = std::min(scroll, total > 0 ? total - 1 : 0);
+}
+
 }  // namespace
 
 Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, const Layout& layout) {
@@ -153,7 +170,10 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
   switch (*action) {
     case Action::kQuit: return {Request::kQuit, ""};
     case Action::kHelp: ui.help = !ui.help; return {};
-    case Action::kCloseOverlay: ui.help = false; return {};
+    case Action::kCloseOverlay:
+      ui.help = false;
+      ui.log_expanded = false;
+      return {};
     case Action::kPauseResume: ui.paused = !ui.paused; return {Request::kPauseChanged, ""};
     case Action::kStep: ui.paused = true; return {Request::kStep, ""};
     case Action::kFaster:
@@ -163,6 +183,15 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
       ui.speed_index = std::max(ui.speed_index - 1, 0);
       return {Request::kSpeedChanged, ""};
     case Action::kToggleRain: return {Request::kToggleRain, ""};
+    case Action::kRainUp: return {Request::kRainUp, ""};
+    case Action::kRainDown: return {Request::kRainDown, ""};
+    case Action::kSlopeUp: return {Request::kSlopeUp, ""};
+    case Action::kSlopeDown: return {Request::kSlopeDown, ""};
+    case Action::kLogOlder:
+    case Action::kLogNewer:
+    case Action::kLogOldest:
+    case Action::kLogLive: scroll_log(ui, *action, s, layout); return {};
+    case Action::kLogExpand: ui.log_expanded = !ui.log_expanded; return {};
     case Action::kNextView: ui.view = next_view(ui.view); return {};
     case Action::kPreviousView: ui.view = previous_view(ui.view); return {};
     case Action::kPanLeft: pan(ui.viewport, t, s.slope_length, s.slope_width, -1, 0); return {};

@@ -55,6 +55,8 @@ struct UiState {
   int speed_index = kDefaultSpeedIndex;
   bool help = false;
   CommandLine command;
+  std::size_t log_scroll = 0;  // log lines hidden below the pane (0: live, the newest shown)
+  bool log_expanded = false;   // the big log over the map (L)
   [[nodiscard]] double speed() const { return kSpeeds[static_cast<std::size_t>(speed_index)]; }
 };
 
@@ -68,6 +70,10 @@ enum class Request {
   kQuit,
   kStep,
   kToggleRain,
+  kRainUp,       // the live loop moves the rain intensity along its ladder
+  kRainDown,
+  kSlopeUp,      // +1 degree
+  kSlopeDown,
   kExport,
   kReload,
   kRedraw,

@@ -107,7 +107,7 @@ TEST_CASE("a script error ends the run with its message and keeps what was compu
   CHECK(runner.status() == app::RunStatus::kScriptError);
   CHECK(steps == 99);  // the callback fails after the step that reaches t = 1
   REQUIRE(!runner.log().empty());
-  CHECK_THAT(runner.log().front().text, Contains("broken.lua:4:"));
+  CHECK_THAT(runner.log().at(runner.log().first()).text, Contains("broken.lua:4:"));
   CHECK(lines(read(dir / "out" / "timeseries.csv")) > 1);
   CHECK_THAT(read(dir / "out" / "run.json"),
              Contains("\"status\": \"script_error\"") && Contains("broken.lua:4:"));

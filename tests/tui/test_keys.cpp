@@ -56,12 +56,28 @@ TEST_CASE("htop / btop / media-player conventions", "[keys]") {
   CHECK_FALSE(action_for('x').has_value());
 }
 
-TEST_CASE("help lines: one per action - keys merged", "[keys]") {
+TEST_CASE("help lines: one per description - keys merged", "[keys]") {
   const auto lines = help_lines();
-  CHECK(lines.size() == static_cast<std::size_t>(Action::kCommandLine) + 1);
-  bool help_merged = false;
-  for (const auto& l : lines) help_merged = help_merged || l.keys == "? F1";
-  CHECK(help_merged);
+  std::set<std::string_view> descriptions;
+  for (const KeyBinding& b : key_table()) descriptions.insert(b.description);
+  CHECK(lines.size() == descriptions.size());
+  std::set<std::string> keys;
+  for (const auto& l : lines) keys.insert(l.keys);
+  CHECK(keys.count("? F1") == 1);
+  CHECK(keys.count("I i") == 1);  // both directions of the rain on one line
+  CHECK(keys.count("A a") == 1);
+  CHECK(keys.count("PgUp PgDn [ ] Home End") == 1);
+}
+
+TEST_CASE("rain intensity, slope angle and log keys", "[keys]") {
+  CHECK(action_for('I') == Action::kRainUp);
+  CHECK(action_for('i') == Action::kRainDown);
+  CHECK(action_for('A') == Action::kSlopeUp);
+  CHECK(action_for('a') == Action::kSlopeDown);
+  CHECK(action_for(keys::kPageUp) == Action::kLogOlder);
+  CHECK(action_for(keys::kPageDown) == Action::kLogNewer);
+  CHECK(action_for(keys::kEnd) == Action::kLogLive);
+  CHECK(action_for('L') == Action::kLogExpand);
 }
 
 TEST_CASE("the help overlay shows every line of the table", "[keys]") {
