@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/headless.hpp"
 #include "app/runner.hpp"
 #include "export/xyz.hpp"
 #include "script/scenario.hpp"
@@ -105,6 +106,7 @@ TEST_CASE("a script error ends the run with its message and keeps what was compu
   int steps = 0;
   while (runner.step()) ++steps;
   CHECK(runner.status() == app::RunStatus::kScriptError);
+  CHECK(app::exit_code_for(runner.status()) == 3);  // headless: the first error ends the run
   CHECK(steps == 99);  // the callback fails after the step that reaches t = 1
   REQUIRE(!runner.log().empty());
   CHECK_THAT(runner.log().at(runner.log().first()).text, Contains("broken.lua:4:"));
@@ -177,4 +179,128 @@ TEST_CASE("frames written as extended XYZ start a new run where the old one was"
   again.until = 1;
   app::Runner restarted(again);
   CHECK(restarted.simulation().particles().size() == on_slope);
+}
+
+namespace {
+
+// Every line of the runner's log, oldest kept first.
+std::string log_text(const app::Runner& runner) {
+  std::string out;
+  for (std::size_t k = runner.log().first(); k < runner.log().end(); ++k)
+    out += runner.log().at(k).text + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("with script_errors_pause a failing callback pauses the run, which then completes") {
+  const auto dir = fresh_dir("pause_on_error");
+  const auto script = dir / "broken.lua";
+  write_file(script,
+             "scenario { name = \"broken\", horizon = 3 }\n"
+             "at(1, function()\n"
+             "  local x = nil\n"
+             "  return x.field\n"
+             "end)\n"
+             "every(0.5, function() say('tick %g', clock.rain) end)\n");
+  app::RunOptions o = small_run(script.string(), dir / "out");
+  o.script_errors_pause = true;
+  app::Runner runner(o);
+  std::vector<double> paused_at;
+  while (runner.step()) {
+    const app::PauseRequest request = runner.take_pause_request();
+    if (request == app::PauseRequest::kScriptError)
+      paused_at.push_back(runner.simulation().observables().rain_time);
+  }
+  REQUIRE(paused_at.size() == 1);  // once: the callback is disabled
+  CHECK(paused_at[0] == Approx(1));
+  CHECK(runner.status() == app::RunStatus::kCompleted);
+  CHECK(runner.script_errors() == 1);
+  const std::string log = log_text(runner);
+  CHECK_THAT(log, Contains("broken.lua:4: attempt to index a nil value") &&
+                      Contains("tick 1\n") && Contains("tick 3"));  // the rest went on, at t = 1 too
+  // run.json: completed, with the error on record.
+  CHECK_THAT(read(dir / "out" / "run.json"),
+             Contains("\"status\": \"completed\"") && Contains("1 script error") &&
+                 Contains("broken.lua:4:"));
+  // log.txt has every line, the levels named.
+  CHECK_THAT(read(dir / "out" / "log.txt"),
+             Contains("broken.lua:4: attempt to index") && Contains("script: tick 1.5") &&
+                 Contains("warning: paused"));
+}
+
+TEST_CASE("a ':' line error is logged with a pause request and the run goes on") {
+  app::RunOptions o = small_run("sim1", fresh_dir("console_error"));
+  o.script_errors_pause = true;
+  o.until = 1;
+  app::Runner runner(o);
+  runner.step();
+  runner.run_lua("when(function() return state.movng > 25 end, function() pause() end)");
+  CHECK(runner.take_pause_request() == app::PauseRequest::kNone);  // registered, not run yet
+  CHECK(runner.step());
+  CHECK(runner.take_pause_request() == app::PauseRequest::kScriptError);
+  CHECK(runner.status() == app::RunStatus::kRunning);
+  runner.run_lua("callbacks()");
+  CHECK_THAT(runner.log().back().text, Contains("(console):1") && Contains("disabled"));
+  runner.run_lua("nil + 1");
+  CHECK(runner.take_pause_request() == app::PauseRequest::kScriptError);
+  while (runner.step()) {
+  }
+  CHECK(runner.status() == app::RunStatus::kCompleted);
+}
+
+TEST_CASE("a reload's check names the syntax error and leaves nothing behind") {
+  const auto dir = fresh_dir("check");
+  const auto script = dir / "lesson.lua";
+  write_file(script, "scenario { name = \"x\" }\nat(10, function() rain(0) )\n");
+  app::RunOptions o = small_run(script.string(), dir / "out");
+  CHECK_THROWS_WITH(app::Runner::check(o), Contains("lesson.lua:2:"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));  // no output folder was opened
+  write_file(script, "scenario { name = \"x\" }\nat(10, function() rain(0) end)\n");
+  CHECK_NOTHROW(app::Runner::check(o));
+}
+
+TEST_CASE("a reader following the log by sequence number sees every line after a trim") {
+  app::RunOptions o = small_run("sim1", fresh_dir("log_trim"));
+  o.out_dir.clear();
+  app::Runner runner(o);
+  std::size_t next = 0;  // what the view keeps: the next line's sequence number
+  std::vector<long> seen;
+  auto follow = [&] {
+    const tui::LogBuffer& log = runner.log();
+    REQUIRE(next >= log.first());  // read often enough: nothing was dropped unread
+    for (; next < log.end(); ++next) {
+      const std::string& text = log.at(next).text;
+      if (text.rfind("n ", 0) == 0) seen.push_back(std::stol(text.substr(2)));
+    }
+  };
+  // 1000 messages per ':' line (the cap per call); 120 lines run the log past its 100000.
+  for (int chunk = 0; chunk < 120; ++chunk) {
+    runner.run_lua("for i = 1, 1000 do say('n %d', " + std::to_string(chunk * 1000) + " + i) end");
+    follow();
+  }
+  CHECK(runner.log().first() > 0);  // lines were dropped
+  CHECK(runner.log().size() <= 100000);
+  REQUIRE(seen.size() == 120000);
+  for (std::size_t k = 0; k < seen.size(); ++k)
+    if (seen[k] != static_cast<long>(k) + 1) FAIL("line " << k << " reads " << seen[k]);
+}
+
+TEST_CASE("plot notes go to log.txt as details; the screen gets one line") {
+  const auto dir = fresh_dir("export_notes");
+  app::RunOptions o = small_run("sim1", dir);
+  o.until = 1;
+  app::Runner runner(o);
+  while (runner.step()) {
+  }
+  const std::string summary = runner.export_now();
+  CHECK(summary.find('\n') == std::string::npos);
+  std::size_t details = 0;
+  for (std::size_t k = runner.log().first(); k < runner.log().end(); ++k)
+    details += runner.log().at(k).kind == app::LogLine::Kind::kDetail;
+  if (details > 0) CHECK_THAT(summary, Contains(" notes in ") || Contains(" note in "));
+  CHECK_THAT(summary, Contains("plots: ") || Contains("export failed"));
+  const std::string file = read(dir / "log.txt");
+  CHECK(static_cast<std::size_t>(std::count(file.begin(), file.end(), '\n')) >= details);
+  if (details > 0) CHECK_THAT(file, Contains("detail: plot note: "));
 }

@@ -126,3 +126,131 @@ TEST_CASE("a missing scenario file") {
           "scenarios/does_not_exist.lua:0: cannot open the scenario file (no such file)");
   }
 }
+
+namespace {
+
+// A run whose failing callbacks are disabled (the live view's policy), collecting errors.
+struct PausingRun {
+  std::unique_ptr<rainslide::script::Scenario> scenario;
+  std::unique_ptr<rainslide::engine::Simulation> sim;
+  std::vector<std::string> messages, errors;
+
+  explicit PausingRun(const std::string& code) {
+    auto options = test_options();
+    options.disable_failing_callbacks = true;
+    scenario = rainslide::script::Scenario::load_string(code, "scenarios/x.lua", options);
+    sim = std::make_unique<rainslide::engine::Simulation>(scenario->params());
+    scenario->attach(*sim);
+  }
+  void collect(rainslide::script::StepRequests r) {
+    for (auto& m : r.messages) messages.push_back(m);
+    for (auto& e : r.errors) errors.emplace_back(e.error.what());
+  }
+  void steps(int n) {
+    for (int k = 0; k < n; ++k) {
+      sim->step();
+      collect(scenario->after_step(*sim));
+    }
+  }
+  // The state callbacks() gives the first entry of that kind.
+  std::string state_of(const std::string& kind) const {
+    for (const auto& info : scenario->callbacks())
+      if (info.kind == kind) return rainslide::script::state_name(info.state);
+    return "(none)";
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a failing callback of each kind is disabled, listed, and the rest go on") {
+  PausingRun run(std::string(kSmall) +
+                 "local n = 0\n"
+                 "on_step(function() error('step fails') end)\n"     // 3
+                 "on_step(function() n = n + 1 end)\n"               // 4
+                 "at(0.02, function() local t = nil; return t.x end)\n"  // 5
+                 "every(0.05, function() error('every fails') end)\n"    // 6
+                 "when(function() return state.movng > 25 end, function() end)\n"  // 7
+                 "lesson(function() wait(0.03); error('lesson fails') end)\n"      // 8
+                 "at(0.2, function() say('after: %d', n) end)\n");   // 9
+  run.steps(30);  // to t = 0.3: every() would fail 6 times, on_step 30 times if not disabled
+  // Each failing callback failed exactly once, in the documented order within a step (when()
+  // before on_step) and in time order across steps.
+  CHECK(run.errors == std::vector<std::string>{
+                          "scenarios/x.lua:7: state has no field 'movng' (did you mean 'moving'?)",
+                          "scenarios/x.lua:3: step fails",
+                          "scenarios/x.lua:5: attempt to index a nil value (local 't')",
+                          "scenarios/x.lua:8: lesson fails",
+                          "scenarios/x.lua:6: every fails"});
+  // The counter after the failing on_step ran in that same step and every step after: at
+  // t = 0.2 (timers run before on_step) it has run in steps 1..19.
+  CHECK(run.messages == std::vector<std::string>{"after: 19"});
+  CHECK(run.state_of("at(0.02)") == "disabled");
+  CHECK(run.state_of("every(0.05)") == "disabled");
+  CHECK(run.state_of("when") == "disabled");
+  CHECK(run.state_of("lesson") == "disabled");
+  CHECK(run.state_of("at(0.2)") == "done");
+  int active_steps = 0, disabled_steps = 0;
+  for (const auto& info : run.scenario->callbacks()) {
+    if (info.kind != "on_step") continue;
+    CHECK(info.file == "scenarios/x.lua");
+    if (info.state == rainslide::script::CallbackInfo::State::kActive) ++active_steps;
+    if (info.state == rainslide::script::CallbackInfo::State::kDisabled) {
+      ++disabled_steps;
+      CHECK(info.line == 3);
+      CHECK(info.error == "scenarios/x.lua:3: step fails");
+    }
+  }
+  CHECK(active_steps == 1);
+  CHECK(disabled_steps == 1);
+}
+
+TEST_CASE("callbacks() on the ':' line lists kind, place, state and error; a fix typed there works") {
+  PausingRun run(std::string(kSmall) + "when(function() return state.movng > 25 end, function() end)\n");
+  run.steps(1);
+  REQUIRE(run.errors.size() == 1);
+  auto line = [&](const std::string& code) {
+    run.collect(run.scenario->run_line(*run.sim, code));
+    return run.messages.back();
+  };
+  const std::string listing = line("callbacks()");
+  CHECK_THAT(listing, Catch::Matchers::StartsWith("1 callback"));
+  CHECK_THAT(listing, Catch::Matchers::Contains("when") &&
+                          Catch::Matchers::Contains("scenarios/x.lua:2") &&
+                          Catch::Matchers::Contains("disabled: scenarios/x.lua:2: state has no field 'movng'"));
+  CHECK(line("#callbacks()") == "1");  // a plain list in scripts
+  line("when(function() return state.moving >= 0 end, function() say('fixed') end)");
+  run.steps(1);
+  CHECK(run.messages.back() == "fixed");
+  CHECK(run.errors.size() == 1);  // the disabled one did not run again
+}
+
+TEST_CASE("a lesson failing at its start is disabled; without the policy the first error throws") {
+  PausingRun run(std::string(kSmall) + "lesson(function() error('at once') end)\non_step(function() say('on') end)\n");
+  run.steps(1);  // attach's failure comes with the first step
+  CHECK(run.errors == std::vector<std::string>{"scenarios/x.lua:2: at once"});
+  CHECK(run.messages == std::vector<std::string>{"on"});
+  CHECK(run.state_of("lesson") == "disabled");
+  // The headless rule: the same script throws at attach.
+  CHECK_THROWS_WITH(Run(std::string(kSmall) + "lesson(function() error('at once') end)\n"),
+                    "scenarios/test.lua:2: at once");
+}
+
+TEST_CASE("the ':' line shows the state and a particle as short blocks of fields") {
+  Run run(kSmall);
+  run.steps(1);
+  const std::string state = run.line("state");
+  CHECK_THAT(state, Catch::Matchers::Contains("particles = 16") &&
+                        Catch::Matchers::Contains("moving = 0") &&
+                        Catch::Matchers::Contains("min_factor_of_safety = "));
+  CHECK(state.find("<rainslide") == std::string::npos);
+  for (const std::string& text : {state, run.line("particle(5)")}) {
+    std::size_t longest = 0, start = 0;
+    for (std::size_t nl = text.find('\n'); ; nl = text.find('\n', start)) {
+      longest = std::max(longest, (nl == std::string::npos ? text.size() : nl) - start);
+      if (nl == std::string::npos) break;
+      start = nl + 1;
+    }
+    CHECK(longest <= 72);
+  }
+  CHECK_THAT(run.line("particle(5)"), Catch::Matchers::Contains("id = 5"));
+}
