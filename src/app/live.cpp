@@ -6,6 +6,7 @@
 #include <iterator>
 #include <string>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <optional>
@@ -45,6 +46,13 @@ std::string state_text(RunStatus status, bool paused) {
   if (status == RunStatus::kRunning) return paused ? "paused" : "running";
   std::string text = status_name(status);
   std::replace(text.begin(), text.end(), '_', ' ');
+  return text;
+}
+
+// A setting as typed: 0.25, 2, 23 (no trailing zeros).
+std::string setting(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
   return text;
 }
 
@@ -303,9 +311,7 @@ class LiveLoop {
     runner_->apply(engine::SetRainIntensity{after});
     if (runner_->simulation().params().rain_intensity != after) return;  // rejected: logged
     if (after > 0) rain_before_off_ = after;
-    note(tui::LogEntry::Kind::kInfo, "rain I = " + tui::format_number(after) + " (was " +
-                                         tui::format_number(before) +
-                                         "; I multiplies rain_rate, 0 = dry)");
+    note(tui::LogEntry::Kind::kInfo, "rain I = " + setting(after) + " (was " + setting(before) + ")");
   }
 
   void step_slope(double change) {
@@ -314,8 +320,8 @@ class LiveLoop {
     const double after = before + change;
     runner_->apply(engine::SetParam{"slope_angle", after});  // the path of set{slope_angle = ...}
     if (runner_->simulation().params().slope_angle != after) return;  // rejected: logged
-    note(tui::LogEntry::Kind::kInfo, "slope angle " + tui::format_number(after) + " deg (was " +
-                                         tui::format_number(before) + " deg)");
+    note(tui::LogEntry::Kind::kInfo,
+         "slope angle " + setting(after) + " deg (was " + setting(before) + " deg)");
   }
 
   void export_now() {

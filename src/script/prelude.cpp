@@ -120,7 +120,7 @@ local callbacks_mt = { __tostring = function(list)
   if #list == 0 then return "no callbacks registered" end
   local lines = { format("%d callback%s (kind, defined at, state):", #list, #list == 1 and "" or "s") }
   for i, cb in ipairs(list) do
-    local line = format("  %-16s %-24s %s", cb.kind, cb.where, cb.state)
+    local line = format("  %s  %s  %s", cb.kind, cb.where, cb.state)
     if cb.error then line = line .. ": " .. cb.error end
     lines[i + 1] = line
   end

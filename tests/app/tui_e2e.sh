@@ -249,4 +249,80 @@ status=$(cat "$WORK/status")
 wait_for 'AFTER-EXIT' 5
 [[ $(tm display-message -p -t "$T" '#{alternate_on}') == 0 ]] || fail "SIGTERM left the alternate screen on"
 pass "C locale + NO_COLOR: ASCII only; SIGTERM: exit 143, terminal restored"
+# Errors pause, the log scrolls, keys for rain intensity and slope (issue 11), at 160 x 48 on a
+# scenario file of our own so that it can be saved broken.
+cat >"$WORK/lesson.lua" <<'LUA'
+scenario { name = "e2e_lesson", horizon = 3000 }
+at(5000, function() say("never") end)
+LUA
+{
+  echo '#!/usr/bin/env bash'
+  printf '%q ' "$BIN" "$WORK/lesson.lua" --out "$WORK/out_lesson" --seed 1
+  echo
+  echo "echo \$? > \"$WORK/status2\"; exec sleep 600"
+} >"$WORK/lesson.sh"
+chmod +x "$WORK/lesson.sh"
+tm resize-window -t "$T" -x 160 -y 48 >/dev/null 2>&1 || true
+tm respawn-pane -k -t "$T" "env -u NO_COLOR LC_ALL=C.UTF-8 TERM=tmux-256color $WORK/lesson.sh"
+wait_for 'e2e_lesson.*RUNNING' 15
+tm send-keys -t "$T" ':'
+tm send-keys -t "$T" -l 'when(function() return state.movng > 25 end, function() pause() end)'
+tm send-keys -t "$T" Enter
+wait_for 'e2e_lesson.*PAUSED' 5
+wait_for "state has no field 'movng'" 3
+screen | grep -q 'the run is over' && fail "a script error ended the run"
+tm send-keys -t "$T" Space
+wait_for 'e2e_lesson.*RUNNING' 3
+tm send-keys -t "$T" ':'
+tm send-keys -t "$T" -l 'callbacks()'
+tm send-keys -t "$T" Enter
+wait_for 'when +\(console\):1 +disabled' 3
+pass "a typo in a when() pauses the run with the error; space resumes; callbacks() lists it disabled"
+
+rain_before=$(value 'rain I')
+tm send-keys -t "$T" I
+wait_for 'rain I = 2 \(was 1' 3
+[[ $(value 'rain I') == 2 ]] || fail "rain I reads $(value 'rain I') after I, expected 2 (was $rain_before)"
+tm send-keys -t "$T" i i
+wait_for 'rain I = 0.5 \(was 1' 3
+[[ $(value 'rain I') == 0.5 ]] || fail "rain I reads $(value 'rain I') after I i i, expected 0.5"
+slope_before=$(value 'slope')
+tm send-keys -t "$T" A
+wait_for "slope angle $((slope_before + 1)) deg \(was $slope_before deg\)" 3
+[[ $(value 'slope') == $((slope_before + 1)) ]] || fail "slope reads $(value 'slope') after A, expected $((slope_before + 1))"
+tm send-keys -t "$T" a
+wait_for "slope angle $slope_before deg" 3
+pass "I / i step the rain intensity (1 -> 2 -> 1 -> 0.5), A / a the slope angle, on screen"
+
+# Saving the file with a syntax error keeps the old run going.
+sleep 1.1  # a newer modification time than the one watched
+printf 'scenario { name = "e2e_lesson", horizon = 3000 }\nat(5000, function() say("never") end\n' >"$WORK/lesson.lua"
+wait_for 'reload failed, the current run goes on' 5
+wait_for 'lesson.lua:[0-9]+:' 2
+step_a=$(value 'step')
+sleep 0.5
+step_b=$(value 'step')
+screen | grep -Eq 'e2e_lesson.*RUNNING' || fail "the run is not running after a failed reload"
+[[ $step_b != "$step_a" ]] || fail "the old run stopped stepping after a failed reload (step $step_a)"
+pass "a reload that does not parse names file:line and the old run goes on"
+
+# The log scrolls back and returns to live.
+tm send-keys -t "$T" Space
+for ((k = 0; k < 12; k++)); do tm send-keys -t "$T" ':' && tm send-keys -t "$T" -l "say('line $k')" && tm send-keys -t "$T" Enter; done
+wait_for 'line 11' 3
+tm send-keys -t "$T" PPage
+wait_for '(↑|\^) [0-9]+ older' 3
+wait_for '(↓|v) [0-9]+ newer, End: live' 3
+tm send-keys -t "$T" End
+sleep 0.3
+screen | grep -q 'newer, End: live' && fail "End did not return the log to live"
+tm send-keys -t "$T" L
+wait_for 'line 3' 3
+tm send-keys -t "$T" Escape
+tm send-keys -t "$T" q
+for ((i = 0; i < 100; i++)); do [[ -s $WORK/status2 ]] && break; sleep 0.05; done
+[[ $(cat "$WORK/status2" 2>/dev/null) == 0 ]] || fail "q did not exit 0 from the lesson"
+grep -q "error: (console):1: state has no field 'movng'" "$WORK/out_lesson/log.txt" ||
+  fail "log.txt lacks the error"
+pass "PgUp scrolls the log back with a marker, End returns to live, L shows the big log; log.txt has the error"
 echo "PASS: tui end-to-end"

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "tui/map.hpp"
+#include "tui/panels.hpp"
 #include "tui/ui_state.hpp"
 
 using namespace rainslide::tui;
@@ -183,4 +184,45 @@ TEST_CASE("zoom and pan keys change the viewport", "[ui]") {
   press(ui, '0', s, l);
   CHECK(ui.viewport.zoom == 1);
   CHECK_FALSE(ui.viewport.centre_x.has_value());
+}
+
+TEST_CASE("the log scrolls back by a page, forward, to the oldest and back to live", "[ui]") {
+  Snapshot s = lattice();
+  s.run.log.assign(50, LogEntry{LogEntry::Kind::kInfo, 0, "line"});
+  s.run.log_older = 100;  // 150 lines kept in all
+  const Layout l = compute_layout(100, 30);
+  const auto page = static_cast<std::size_t>(l.log.inner().h - 1);
+  REQUIRE(page >= 1);
+  UiState ui;
+  press(ui, keys::kPageUp, s, l);
+  CHECK(ui.log_scroll == page);
+  press(ui, '[', s, l);
+  CHECK(ui.log_scroll == 2 * page);
+  press(ui, keys::kPageDown, s, l);
+  CHECK(ui.log_scroll == page);
+  press(ui, ']', s, l);
+  press(ui, ']', s, l);
+  CHECK(ui.log_scroll == 0);  // never below live
+  press(ui, keys::kHome, s, l);
+  CHECK(ui.log_scroll == 149);  // the oldest line kept at the bottom of the pane
+  press(ui, keys::kEnd, s, l);
+  CHECK(ui.log_scroll == 0);
+  // The big log pages by its own height.
+  press(ui, 'L', s, l);
+  CHECK(ui.log_expanded);
+  press(ui, keys::kPageUp, s, l);
+  CHECK(ui.log_scroll == static_cast<std::size_t>(log_overlay_rect(l).inner().h - 1));
+  CHECK(ui.log_scroll > page);
+  press(ui, keys::kEscape, s, l);
+  CHECK_FALSE(ui.log_expanded);
+}
+
+TEST_CASE("rain intensity and slope keys ask the live loop", "[ui]") {
+  const Snapshot s = lattice();
+  const Layout l = compute_layout(100, 30);
+  UiState ui;
+  CHECK(press(ui, 'I', s, l).request == Request::kRainUp);
+  CHECK(press(ui, 'i', s, l).request == Request::kRainDown);
+  CHECK(press(ui, 'A', s, l).request == Request::kSlopeUp);
+  CHECK(press(ui, 'a', s, l).request == Request::kSlopeDown);
 }
