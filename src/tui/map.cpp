@@ -13,20 +13,27 @@ std::vector<MapCell> aggregate(const Snapshot& s, const MapTransform& t) {
                              static_cast<std::size_t>(std::max(0, a.h)));
   for (auto& c : cells)
     c.min_safety = c.min_infinite_safety = std::numeric_limits<Real>::infinity();
-  auto deposit = [&](int col, int row, Real w) {
-    if (col < 0 || row < 0 || col >= a.w || row >= a.h) return;
-    cells[static_cast<std::size_t>(row) * a.w + col].weight += w;
+  // Overlap of [lo, hi) with the cells along one axis, in cell units: cell k covers [k, k + 1).
+  auto spread = [](Real lo, Real hi, int n, auto&& take) {
+    const int k0 = std::max(0, static_cast<int>(std::floor(lo)));
+    const int k1 = std::min(n - 1, static_cast<int>(std::floor(hi)));
+    for (int k = k0; k <= k1; ++k) {
+      const Real overlap = std::min(hi, k + 1.0) - std::max(lo, static_cast<Real>(k));
+      if (overlap > 0) take(k, overlap);
+    }
   };
+  const Real half = s.grid_spacing / 2;
   for (int i = 0; i < s.size(); ++i) {
     if (!s.on_slope(i)) continue;
-    // Cloud in cell: position in cell units relative to cell centres.
-    const Real u = (s.x[i] - t.x0) / t.per_col - 0.5, v = (s.y[i] - t.y0) / t.per_row - 0.5;
-    const int c0 = static_cast<int>(std::floor(u)), r0 = static_cast<int>(std::floor(v));
-    const Real fu = u - c0, fv = v - r0;
-    deposit(c0, r0, (1 - fu) * (1 - fv));
-    deposit(c0 + 1, r0, fu * (1 - fv));
-    deposit(c0, r0 + 1, (1 - fu) * fv);
-    deposit(c0 + 1, r0 + 1, fu * fv);
+    // The particle's site in cell units; its share of a cell's area is the product of the
+    // overlaps along x and y.
+    const Real u0 = (s.x[i] - half - t.x0) / t.per_col, u1 = (s.x[i] + half - t.x0) / t.per_col;
+    const Real v0 = (s.y[i] - half - t.y0) / t.per_row, v1 = (s.y[i] + half - t.y0) / t.per_row;
+    spread(v0, v1, a.h, [&](int row, Real oy) {
+      spread(u0, u1, a.w, [&](int col, Real ox) {
+        cells[static_cast<std::size_t>(row) * a.w + col].density += ox * oy;
+      });
+    });
     const int col = t.col(s.x[i]) - a.x, row = t.row(s.y[i]) - a.y;
     if (col < 0 || row < 0 || col >= a.w || row >= a.h) continue;
     MapCell& c = cells[static_cast<std::size_t>(row) * a.w + col];
@@ -75,8 +82,6 @@ void draw_map(CellBuffer& buf, const MapTransform& t, const Snapshot& s, View vi
   const Rect& a = t.area;
   buf.fill(a, U' ', {});
   const std::vector<MapCell> cells = aggregate(s, t);
-  const Real cell_area = t.per_col * t.per_row;
-  const Real initial_density = 1.0 / (s.grid_spacing * s.grid_spacing);
   for (int row = 0; row < a.h; ++row) {
     for (int col = 0; col < a.w; ++col) {
       const int sx = a.x + col, sy = a.y + row;
@@ -93,7 +98,7 @@ void draw_map(CellBuffer& buf, const MapTransform& t, const Snapshot& s, View vi
             glyph = moving_glyph(g, c.sum_vx, c.sum_vy, c.max_speed);
             style = {c.max_speed >= kFastSpeed ? Role::kMovingFast : Role::kMovingSlow, kBold};
           } else if (c.count > 0) {
-            const bool sparse = c.weight / cell_area / initial_density < kSparseDensity;
+            const bool sparse = c.density < kSparseDensity;
             glyph = sparse ? g.resting_sparse : g.resting;
             style = {Role::kResting, kNone};
           }
@@ -132,15 +137,14 @@ void draw_map(CellBuffer& buf, const MapTransform& t, const Snapshot& s, View vi
           const bool friction = view == View::kFriction;
           Real v = field_mean(s, friction ? s.surface_friction_factor : s.surface_cohesion, xa,
                               xa + t.per_col, ya, ya + t.per_row);
-          if (friction) v *= s.static_friction_base;
           const int bin = ramp_bin(v, scale);
           glyph = g.ramp[bin];
           style = {ramp_role(bin), c.count > 0 ? kBold : kDim};
           break;
         }
         case View::kDensity:
-          if (c.weight > 0.05) {
-            const int bin = density_bin(c.weight / cell_area / initial_density);
+          if (c.density >= kDensityShown) {
+            const int bin = density_bin(c.density);
             glyph = g.ramp[bin];
             style = {ramp_role(bin), kNone};
           }

@@ -24,12 +24,16 @@ struct MapCell {
   Real sum_pore_pressure = 0;    // of r_u
   Real min_safety = 0;           // particle FS (Eq. 2), over the resting ones (+inf if none)
   Real min_infinite_safety = 0;  // infinite-slope FS, over the resting ones (+inf if none)
-  Real weight = 0;           // cloud-in-cell share of particles: each particle's unit weight is
-                             // split bilinearly among the four nearest cells, so a uniform
-                             // lattice gives a uniform density instead of a moire pattern
+  Real density = 0;          // particles per area relative to the initial lattice's
+                             // 1 / spacing^2: each particle counts as its lattice site, a
+                             // square of side spacing, by the share of the cell that square
+                             // covers. The sites of the intact lattice tile its footprint, so
+                             // every cell inside it reads 1 whatever the cell's size or offset.
 };
 
-// Aggregates the snapshot's particles into the cells of transform.area (row-major, area.w wide).
+// Aggregates the snapshot's particles into the cells of transform.area (row-major, area.w wide):
+// a particle is in the cell its centre falls in (MapTransform::col, row), except for the
+// density.
 std::vector<MapCell> aggregate(const Snapshot& snapshot, const MapTransform& transform);
 
 struct MapOverlay {

@@ -12,6 +12,10 @@
 
 namespace rainslide::tui {
 
+namespace {
+constexpr std::size_t kViewNameWidth = 21;  // the longest view name, "static friction field"
+}  // namespace
+
 void draw_too_small(CellBuffer& buf, const Glyphs& g) {
   buf.clear();
   const int w = buf.width(), h = buf.height();
@@ -37,8 +41,10 @@ void draw_help(CellBuffer& buf, const Glyphs& g) {
     desc_w = std::max(desc_w, l.description.size());
   }
   const std::string mouse = "mouse click on the map: follow that particle";
-  const int inner_w = static_cast<int>(std::max(key_w + 2 + desc_w, mouse.size()));
-  const int rows = static_cast<int>(lines.size()) + 2;
+  std::size_t view_w = 0;
+  for (const auto& v : kViews) view_w = std::max(view_w, kViewNameWidth + 1 + v.caption.size());
+  const int inner_w = static_cast<int>(std::max({key_w + 2 + desc_w, mouse.size(), view_w})) + 1;
+  const int rows = static_cast<int>(lines.size()) + 2 + 2 + kViewCount;
   const int box_w = std::min(buf.width(), inner_w + 4);
   const int box_h = std::min(buf.height(), rows + 2);
   const Rect box{std::max(0, (buf.width() - box_w) / 2), std::max(0, (buf.height() - box_h) / 2), box_w, box_h};
@@ -54,6 +60,40 @@ void draw_help(CellBuffer& buf, const Glyphs& g) {
     ++y;
   }
   if (++y < in.y + in.h) buf.text(in.x + 1, y, mouse, {Role::kOverlay, kNone}, in.w - 1, !g.unicode);
+  // The views with their captions, as the map's bottom border shows them.
+  if (++y < in.y + in.h)
+    buf.text(in.x + 1, y++, "views (v / V cycle):", {Role::kTitle, kBold}, in.w - 1, !g.unicode);
+  for (const auto& v : kViews) {
+    if (y >= in.y + in.h) break;
+    buf.text(in.x + 1, y, v.name, {Role::kTitle, kBold}, static_cast<int>(kViewNameWidth),
+             !g.unicode);
+    buf.text(in.x + 1 + static_cast<int>(kViewNameWidth) + 1, y, v.caption,
+             {Role::kOverlay, kNone}, in.w - static_cast<int>(kViewNameWidth) - 2, !g.unicode);
+    ++y;
+  }
+}
+
+std::string map_title(const UiState& ui, const Snapshot& s, int box_width, const Glyphs& g) {
+  if (ui.follow >= 0) return follow_line(s, ui.follow);
+  char zoom[32];
+  std::snprintf(zoom, sizeof zoom, "zoom %.2gx", ui.viewport.zoom);
+  const std::string name(view_name(ui.view));
+  const std::string axes = g.unicode ? "x → y ↓" : "x -> y v";
+  // The longest that fits the border (box width - 4, title padded by a space each side).
+  std::string title;
+  for (const std::string& candidate : {"slope: " + name + "  (" + zoom + ")  " + axes,
+                                       name + "  " + zoom + "  " + axes, name + "  " + axes,
+                                       name}) {
+    title = candidate;
+    if (static_cast<int>(decode_utf8(title).size()) + 2 <= box_width - 4) break;
+  }
+  return title;
+}
+
+std::string map_caption(View view, int box_width) {
+  const ViewInfo& v = view_info(view);
+  return std::string(static_cast<int>(v.caption.size()) + 2 <= box_width - 4 ? v.caption
+                                                                             : v.brief);
 }
 
 Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, History& history,
@@ -69,13 +109,8 @@ Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, Histor
 
   const MapTransform t = map_transform(ui, s, layout);
   const ViewScale scale = view_scale(ui.view, s);
-  char zoom[32];
-  std::snprintf(zoom, sizeof zoom, "zoom %.2gx", ui.viewport.zoom);
-  const std::string map_title = "slope: " + std::string(view_name(ui.view)) + "  (" + zoom + ")";
-  const std::string map_footer = ui.follow >= 0 ? follow_line(s, ui.follow)
-                                                : (g.unicode ? "downslope x →   across y ↓"
-                                                             : "downslope x ->   across y v");
-  draw_box(buf, layout.map, map_title, g, map_footer);
+  draw_box(buf, layout.map, map_title(ui, s, layout.map.w, g), g,
+           map_caption(ui.view, layout.map.w));
   const MapOverlay overlay{ui.follow, ui.follow >= 0 ? &ui.track : nullptr};
   draw_map(buf, t, s, ui.view, scale, overlay, g);
 

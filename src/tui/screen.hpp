@@ -7,6 +7,9 @@
 #include "tui/layout.hpp"
 #include "tui/snapshot.hpp"
 #include "tui/ui_state.hpp"
+#include "tui/views.hpp"
+
+#include <string>
 
 namespace rainslide::tui {
 
@@ -15,6 +18,13 @@ namespace rainslide::tui {
 // note_min_safety), so the strip chart shows what the status shows.
 Layout draw_screen(CellBuffer& buf, const Snapshot& snapshot, const UiState& ui, History& history,
                    const Glyphs& glyphs);
+
+// The map box's top border: the view, the zoom and the axes (x downslope to the right, y
+// across downwards), as much as fits; while a particle is followed, its line (follow_line).
+std::string map_title(const UiState& ui, const Snapshot& snapshot, int box_width,
+                      const Glyphs& glyphs);
+// The map box's bottom border: the view's caption, or its brief form when the box is narrow.
+std::string map_caption(View view, int box_width);
 
 // Centred "terminal too small: W x H, need ..." notice; it still says how to quit.
 void draw_too_small(CellBuffer& buf, const Glyphs& glyphs);

@@ -23,6 +23,11 @@ void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo 
   out.radius = params.radius;
   out.grid_spacing = params.grid_spacing;
   out.static_friction_base = simulation.static_friction();
+  out.dynamic_friction_base = simulation.dynamic_friction();
+  out.effective_stress = params.friction_driver == engine::FrictionDriver::kEffectiveStress;
+  out.friction_spread = params.friction_spread;
+  out.cohesion_low = params.cohesion;
+  out.cohesion_noise = params.cohesion_noise;
   out.velocity_threshold = params.velocity_threshold;
   out.slope_angle = params.slope_angle;
   out.units = params.units;

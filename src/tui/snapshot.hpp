@@ -50,6 +50,11 @@ struct Snapshot {
   Real grid_spacing = 1;          // [length] initial lattice spacing (density 1 / spacing^2)
   Real static_friction_base = 0;  // mu_s now (Eq. 9, or dry under effective stress), before the
                                   // local friction factor
+  Real dynamic_friction_base = 0; // mu_d now, likewise
+  bool effective_stress = false;  // friction acts on the effective normal load, 1 - r_u of it
+  Real friction_spread = 0;       // the friction factor f is uniform in [1 - spread, 1 + spread]
+  Real cohesion_low = 0;          // [force] c' is uniform in [cohesion_low, + cohesion_noise)
+  Real cohesion_noise = 0;        // [force]
   Real slope_angle = 0;           // [deg]
   engine::Units units = engine::Units::kModel;  // what the numbers are read in (labels)
   bool has_water_capacity = false;  // reservoir hydrology: saturation and r_u mean something

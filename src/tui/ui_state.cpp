@@ -98,7 +98,8 @@ void update_track(UiState& ui, Real x, Real y) {
 }
 
 MapTransform map_transform(const UiState& ui, const Snapshot& s, const Layout& layout) {
-  return make_transform(layout.map.inner(), s.slope_length, s.slope_width, ui.viewport);
+  return make_transform(layout.map.inner(), s.slope_length, s.slope_width, ui.viewport,
+                        s.grid_spacing);
 }
 
 namespace {

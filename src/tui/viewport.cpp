@@ -6,27 +6,49 @@
 
 namespace rainslide::tui {
 
+namespace {
+// Far above the rounding of (x - x0) / per_col (~1e-14 for cells of a 1e4-wide domain), far
+// below a cell.
+constexpr Real kBoundaryTie = 1e-9;
+}  // namespace
+
 int MapTransform::col(Real x) const {
-  return area.x + static_cast<int>(std::floor((x - x0) / per_col));
+  return area.x + static_cast<int>(std::floor((x - x0) / per_col + kBoundaryTie));
 }
 int MapTransform::row(Real y) const {
-  return area.y + static_cast<int>(std::floor((y - y0) / per_row));
+  return area.y + static_cast<int>(std::floor((y - y0) / per_row + kBoundaryTie));
 }
 Real MapTransform::world_x(int c) const { return x0 + (c - area.x + 0.5) * per_col; }
 Real MapTransform::world_y(int r) const { return y0 + (r - area.y + 0.5) * per_row; }
 
-MapTransform make_transform(const Rect& area, Real length, Real width, const Viewport& viewport) {
+Real whole_spacings(Real fit, Real spacing) {
+  // A fit a rounding above a whole number of spacings is that number.
+  return std::max(1.0, std::ceil(fit / spacing - kBoundaryTie));
+}
+
+Real lattice_fraction(Real cell, Real spacing) {
+  if (cell >= spacing * (1 - kBoundaryTie)) return cell;
+  return spacing / std::ceil(spacing / cell - kBoundaryTie);
+}
+
+MapTransform make_transform(const Rect& area, Real length, Real width, const Viewport& viewport,
+                            Real spacing) {
   MapTransform t;
   t.area = area;
   const int w = std::max(1, area.w), h = std::max(1, area.h);
   Real fit = std::max(length / w, width / (h * kCellAspect));
   if (!(fit > 0)) fit = 1;  // empty domain (no snapshot yet): any finite scale will do
+  if (spacing > 0) fit = spacing * whole_spacings(fit, spacing);
   t.per_col = fit / std::clamp(viewport.zoom, kMinZoom, kMaxZoom);
   t.per_row = t.per_col * kCellAspect;
+  if (spacing > 0) {
+    t.per_col = lattice_fraction(t.per_col, spacing);
+    t.per_row = lattice_fraction(t.per_row, spacing);
+  }
   const Real cx = viewport.centre_x.value_or(length / 2);
   const Real cy = viewport.centre_y.value_or(width / 2);
-  t.x0 = cx - t.per_col * w / 2;
-  t.y0 = cy - t.per_row * h / 2;
+  t.x0 = std::round((cx - t.per_col * w / 2) / t.per_col) * t.per_col;
+  t.y0 = std::round((cy - t.per_row * h / 2) / t.per_row) * t.per_row;
   return t;
 }
 

@@ -26,7 +26,9 @@ struct MapTransform {
   Real per_col = 1;       // [length] world extent of one column
   Real per_row = 2;       // [length] world extent of one row (= per_col * kCellAspect)
 
-  // Screen cell of a world point (may lie outside area).
+  // Screen cell of a world point (may lie outside area). A point on a cell boundary (to within
+  // rounding) goes to the cell after it, every time: lattice sites on boundaries (zoomed in) then
+  // fall in a regular pattern, never one that depends on the last bit of a product.
   [[nodiscard]] int col(Real x) const;
   [[nodiscard]] int row(Real y) const;
   // World coordinates of the centre of a screen cell.
@@ -35,7 +37,25 @@ struct MapTransform {
 };
 
 // The transform for a domain [0, length) x [0, width) shown in `area` through `viewport`.
-MapTransform make_transform(const Rect& area, Real length, Real width, const Viewport& viewport);
+//
+// With a lattice spacing (> 0; the initial grid's, whose sites sit at (i + 1/2) spacing), a
+// column at zoom 1 covers a whole number n of spacings and a row 2n (the smallest n that fits
+// the domain), so every map cell over the intact lattice holds the same number of particles: a
+// width that is not a multiple of the spacing would leave some cells one column of particles
+// short (empty columns, stripes, read as cracks). The domain then fills at most the area and is
+// centred. Zoomed in, a column covers spacing n / zoom, and a row twice that, except that a
+// cell narrower than the spacing along an axis is narrowed to spacing / k (lattice_fraction),
+// so that a site falls every k cells: the lattice as it is, with regular gaps, rather than a
+// gap every few cells that reads as a crack (the aspect may then fall to 1.5). The cell grid is anchored at world 0
+// (x0 and y0 are whole multiples of the cell size), so panning never changes which cell a site
+// falls in.
+MapTransform make_transform(const Rect& area, Real length, Real width, const Viewport& viewport,
+                            Real spacing = 0);
+// A cell size along one axis: as given when at least the spacing, else spacing / k with the
+// smallest whole k that makes it no wider than given.
+Real lattice_fraction(Real cell, Real spacing);
+// The spacings per column at zoom 1 (n of make_transform): ceil(fit / spacing), >= 1.
+Real whole_spacings(Real fit, Real spacing);
 
 // Viewport changes. Pans move by a fraction of the visible extent; the centre stays inside the
 // domain. Zoom is kept in [kMinZoom, kMaxZoom].

@@ -7,24 +7,17 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/units.hpp"
+
 namespace rainslide::tui {
 
-std::string_view view_name(View view) {
-  switch (view) {
-    case View::kState: return "at rest / moving";
-    case View::kWater: return "water content";
-    case View::kPorePressure:
-      return "pore pressure r_u";
-    case View::kInfiniteSlopeSafety:
-      return "infinite-slope FS";
-    case View::kSafety:
-      return "particle FS (Eq. 2)";
-    case View::kFriction: return "static friction field";
-    case View::kCohesion: return "cohesion field";
-    case View::kDensity: return "particle density";
-  }
-  return "?";
+const ViewInfo& view_info(View view) {
+  for (const auto& v : kViews)
+    if (v.view == view) return v;
+  return kViews[0];
 }
+
+std::string_view view_name(View view) { return view_info(view).name; }
 
 View next_view(View view) { return static_cast<View>((static_cast<int>(view) + 1) % kViewCount); }
 View previous_view(View view) {
@@ -62,24 +55,11 @@ Style safety_style(int bin) {
 }
 
 ViewScale view_scale(View view, const Snapshot& s) {
-  Real lo = std::numeric_limits<Real>::infinity(), hi = -lo;
-  auto take = [&](Real v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  };
   switch (view) {
-    case View::kFriction:
-      for (Real f : s.surface_friction_factor) take(f * s.static_friction_base);
-      break;
-    case View::kCohesion:
-      for (Real c : s.surface_cohesion) take(c);
-      break;
-    default:
-      return {};
+    case View::kFriction: return {1 - s.friction_spread, 1 + s.friction_spread};
+    case View::kCohesion: return {s.cohesion_low, s.cohesion_low + s.cohesion_noise};
+    default: return {};
   }
-  if (lo > hi) return {};
-  return {lo, hi};
 }
 
 int ramp_bin(Real value, const ViewScale& scale) {
@@ -121,18 +101,20 @@ std::string format_number(Real value) {
 
 namespace {
 
-std::vector<LegendEntry> ramp_legend(const Glyphs& g, const ViewScale& scale, std::string_view unit) {
+// Highest bin first; `prefix` names the quantity binned ("f " for the friction factor).
+std::vector<LegendEntry> ramp_legend(const Glyphs& g, const ViewScale& scale,
+                                     std::string_view prefix) {
   std::vector<LegendEntry> out;
   const Real width = (scale.hi - scale.lo) / 5;
   for (int bin = 4; bin >= 0; --bin) {
-    std::string text;
+    std::string text(prefix);
     if (!(scale.hi > scale.lo)) {
       if (bin != 2) continue;
-      text = "all " + format_number(scale.lo);
+      text += "all " + format_number(scale.lo) + " (uniform)";
     } else {
-      text = format_number(scale.lo + bin * width) + " .. " + format_number(scale.lo + (bin + 1) * width);
+      text += format_number(scale.lo + bin * width) + " .. " +
+              format_number(scale.lo + (bin + 1) * width);
     }
-    if (!unit.empty()) text += " " + std::string(unit);
     out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, text});
   }
   return out;
@@ -159,6 +141,15 @@ std::string class_range(std::span<const Real> edges, int k, const char* floor) {
 std::string with_note(std::string range, std::string_view note) {
   if (note.empty()) return range;
   return range + ": " + std::string(note);
+}
+
+// The unit of a force in the legend ("" in the paper's unnamed units).
+std::string unit_note(engine::Units units) {
+  if (units != engine::Units::kCgs) return "";
+  std::string out(" [");
+  out += engine::unit_label(units, "force");
+  out.push_back(']');
+  return out;
 }
 
 // The water and pore-pressure scales: six classes, highest (wettest) first.
@@ -224,11 +215,11 @@ std::vector<LegendEntry> legend(View view, const Snapshot& s, const ViewScale& s
                     "nothing pushes (flat, alone)");
       break;
     case View::kFriction:
-      out.push_back({U' ', {}, "local mu_s = Eq. 9 x quenched factor:"});
-      for (auto& e : ramp_legend(g, scale, "")) out.push_back(std::move(e));
+      out.push_back({U' ', {}, "mu_s f, mu_s " + format_number(s.static_friction_base) + " now:"});
+      for (auto& e : ramp_legend(g, scale, "f ")) out.push_back(std::move(e));
       break;
     case View::kCohesion:
-      out.push_back({U' ', {}, "quenched cohesion c':"});
+      out.push_back({U' ', {}, "c' = c + noise u" + unit_note(s.units) + ":"});
       for (auto& e : ramp_legend(g, scale, "")) out.push_back(std::move(e));
       break;
     case View::kDensity: {
@@ -261,7 +252,9 @@ std::string legend_note(View view, const Snapshot& s) {
       return "fixed bins, min/cell";
     case View::kFriction:
     case View::kCohesion:
-      return "scaled to this run";
+      return "fixed: the field's range";
+    case View::kDensity:
+      return "fixed bins, site areas";
     default:
       return "";
   }

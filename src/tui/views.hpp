@@ -27,7 +27,43 @@ enum class View {
 };
 constexpr int kViewCount = 8;
 
-std::string_view view_name(View view);  // e.g. "at rest / moving"
+// What a view is called and how to read it: one row feeds the map's title and caption, the
+// legend's title, the `?` help and (a test holds them equal) docs/classroom.md.
+struct ViewInfo {
+  View view;
+  std::string_view name;     // e.g. "at rest / moving"
+  std::string_view caption;  // one line: what the view shows and how to read it (ASCII)
+  std::string_view brief;    // the caption in at most kBriefCaption characters (narrow maps)
+};
+constexpr int kBriefCaption = 26;  // the bottom border of the narrowest map (60 columns)
+constexpr std::array<ViewInfo, kViewCount> kViews{{
+    {View::kState, "at rest / moving",
+     "what holds and what slides: dots rest, arrows move (heading; double: fast)",
+     "dots rest, arrows slide"},
+    {View::kWater, "water content",
+     "water each particle holds on fixed bins: denser is wetter, the top bin saturated",
+     "water: denser is wetter"},
+    {View::kPorePressure, "pore pressure r_u",
+     "r_u = water pressure / normal stress at the slip surface: it takes friction away",
+     "r_u: denser weakens more"},
+    {View::kInfiniteSlopeSafety, "infinite-slope FS",
+     "FS of the ground alone = resisting / driving force, no contacts; below 1 it would fail",
+     "ground FS; below 1 fails"},
+    {View::kSafety, "particle FS (Eq. 2)",
+     "FS = resisting / driving force with the contact forces; below 1 it slides",
+     "FS = resist/drive; <1 slides"},
+    {View::kFriction, "static friction field",
+     "local mu_s = mu_s f: the quenched factor f, fixed bins over its range 1 -/+ spread",
+     "friction factor f, fixed"},
+    {View::kCohesion, "cohesion field",
+     "local cohesion c' = c + noise u, fixed bins over its range c .. c + noise",
+     "cohesion c', fixed bins"},
+    {View::kDensity, "particle density",
+     "particles per area / the initial lattice's: 1 as built, less thinned, more piled up",
+     "density / as built (1)"},
+}};
+const ViewInfo& view_info(View view);
+std::string_view view_name(View view);  // view_info(view).name
 View next_view(View view);
 View previous_view(View view);
 
@@ -35,6 +71,8 @@ View previous_view(View view);
 constexpr Real kFastSpeed = 3.0;
 // Below this density relative to the initial grid a resting cell gets the "sparse" glyph.
 constexpr Real kSparseDensity = 0.5;
+// The density view leaves a cell blank below this (a neighbour's site grazing it).
+constexpr Real kDensityShown = 0.05;
 // Density bin edges relative to the initial density 1 / spacing^2 (0 is drawn as empty).
 constexpr std::array<Real, 4> kDensityEdges{0.5, 0.9, 1.1, 1.5};
 
@@ -69,10 +107,11 @@ Style level_style(int bin);
 char32_t safety_glyph(const Glyphs& glyphs, int bin);
 Style safety_style(int bin);
 
-// Value range of an auto-scaled view (the quenched friction and cohesion fields: their pattern
-// does not change during a run, and a factor common to all cells, like Eq. 9's mu_s, leaves the
-// bins alone) over the current snapshot, split into five equal bins. lo == hi when the field is
-// uniform.
+// The fixed range of the quenched friction and cohesion fields, from the parameters (the
+// fields are drawn uniform in it, surface.hpp): the friction factor f in [1 - spread,
+// 1 + spread] (relative to mu_s, so Eq. 9's fall of mu_s, common to all cells, leaves the bins
+// alone), the cohesion c' in [cohesion, cohesion + noise]. Five equal bins; lo == hi when the
+// field is uniform. Other views: {0, 1}, unused.
 struct ViewScale {
   Real lo = 0, hi = 1;
 };
