@@ -172,7 +172,8 @@ class LiveLoop {
   void step_once() {
     const bool more = runner_->step();
     const auto& o = runner_->simulation().observables();
-    history_.push(o.dynamics_time, o.kinetic_energy, o.moving);
+    history_.push({.time = o.dynamics_time, .kinetic_energy = o.kinetic_energy, .moving = o.moving,
+                   .rain_intensity = o.rain_intensity, .water = o.total_water});
     if (ui_.follow >= 0) {
       const auto& p = runner_->simulation().particles();
       if (ui_.follow < p.size()) tui::update_track(ui_, p.x[ui_.follow], p.y[ui_.follow]);

@@ -9,8 +9,13 @@ namespace rainslide::tui {
 namespace {
 // fmin: a bucket that saw no factor of safety (NaN) takes the other's.
 Sample merge(const Sample& a, const Sample& b) {
-  return {b.time, std::max(a.kinetic_energy, b.kinetic_energy), std::max(a.moving, b.moving),
-          std::fmin(a.min_safety, b.min_safety)};
+  return {b.time,
+          std::max(a.kinetic_energy, b.kinetic_energy),
+          std::max(a.moving, b.moving),
+          std::fmin(a.min_safety, b.min_safety),
+          std::max(a.rain_intensity, b.rain_intensity),
+          std::max(a.water, b.water),
+          std::fmin(a.friction, b.friction)};
 }
 }  // namespace
 
@@ -19,7 +24,15 @@ History::History(int capacity) : capacity_(std::max(2, capacity)) {
 }
 
 void History::push(double time, double kinetic_energy, int moving, double min_safety) {
-  const Sample s{time, kinetic_energy, moving, min_safety};
+  Sample s;
+  s.time = time;
+  s.kinetic_energy = kinetic_energy;
+  s.moving = moving;
+  s.min_safety = min_safety;
+  push(s);
+}
+
+void History::push(const Sample& s) {
   pending_ = pending_count_ == 0 ? s : merge(pending_, s);
   if (++pending_count_ < stride_) return;
   samples_.push_back(pending_);
@@ -39,6 +52,11 @@ void History::push(double time, double kinetic_energy, int moving, double min_sa
 void History::note_min_safety(double min_safety) {
   Sample* newest = pending_count_ > 0 ? &pending_ : (samples_.empty() ? nullptr : &samples_.back());
   if (newest) newest->min_safety = std::fmin(newest->min_safety, min_safety);
+}
+
+void History::note_friction(double friction) {
+  Sample* newest = pending_count_ > 0 ? &pending_ : (samples_.empty() ? nullptr : &samples_.back());
+  if (newest) newest->friction = std::fmin(newest->friction, friction);
 }
 
 std::vector<Sample> History::with_pending() const {

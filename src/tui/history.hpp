@@ -1,5 +1,5 @@
-// The strip chart's memory: kinetic energy, moving count and the slope's least factor of safety
-// over the whole run, in bounded space.
+// The strip chart's memory: kinetic energy, moving count, the slope's least factor of safety,
+// rain intensity, water and friction over the whole run, in bounded space.
 #pragma once
 
 #include <limits>
@@ -14,6 +14,11 @@ struct Sample {
   // Minimum over the bucket of the least infinite-slope factor of safety on the slope
   // (SlopeState::min_factor_of_safety); NaN: not observed in this bucket.
   double min_safety = std::numeric_limits<double>::quiet_NaN();
+  double rain_intensity = 0;  // I in force, maximum over the bucket
+  double water = 0;           // [mass] total water on the slope, maximum over the bucket
+  // Minimum over the bucket of the slope's effective static friction (status_friction), noted
+  // per frame like the factor of safety; NaN: not observed.
+  double friction = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Keeps at most `capacity` buckets. Each bucket covers `stride()` steps; when the buffer fills,
@@ -25,10 +30,12 @@ class History {
   // One step. The factor of safety may be left out (NaN) and noted later with note_min_safety.
   void push(double time, double kinetic_energy, int moving,
             double min_safety = std::numeric_limits<double>::quiet_NaN());
+  void push(const Sample& step);
   // Folds a factor of safety seen now into the newest bucket (the one of the latest step). The
   // screen notes the snapshot's at every frame: computing it costs a pass over the particles,
   // which a frame makes anyway for the status and a step need not. Ignored before any step.
   void note_min_safety(double min_safety);
+  void note_friction(double friction);  // likewise, the effective static friction
   void clear();
   // The full buckets, oldest first.
   [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }

@@ -13,7 +13,8 @@ Layout compute_layout(int width, int height) {
     l.too_small = true;
     return l;
   }
-  const int bottom = height >= 26 ? 7 : 6;
+  // The strip chart's rows (panels.hpp, chart_rows): all of them from 40 rows on.
+  const int bottom = height >= 40 ? 10 : (height >= 26 ? 7 : 6);
   const int middle = height - 2 - bottom;
   const bool tall = width >= kTallColumnWidth;
   const int right = tall ? std::clamp(width * 7 / 20, 30, 44) : std::clamp(width / 3, 30, 40);

@@ -94,6 +94,24 @@ void draw_header(CellBuffer& buf, const Rect& r, const Snapshot& s, const UiStat
     buf.text(r.x + r.w - static_cast<int>(hint.size()), r.y, hint, {Role::kTitle, kReverse}, -1, !g.unicode);
 }
 
+Real slope_friction_factor(const Snapshot& s) {
+  Real sum = 0;
+  int n = 0;
+  for (int i = 0; i < s.surface_nx; ++i) {
+    if (s.toe >= 0 && (i + 0.5) * s.surface_cell >= s.toe) break;  // flat runout beyond
+    for (int j = 0; j < s.surface_ny; ++j) {
+      sum += s.surface_friction_factor[static_cast<std::size_t>(i) * s.surface_ny + j];
+      ++n;
+    }
+  }
+  return n > 0 ? sum / n : 1;
+}
+
+Real status_friction(const Snapshot& s, Real coefficient) {
+  const Real fraction = s.effective_stress ? 1 - s.slope.mean_pore_pressure_ratio : 1;
+  return coefficient * slope_friction_factor(s) * fraction;
+}
+
 std::vector<StatusLine> status_lines(const Snapshot& s) {
   const auto& o = s.observables;
   const auto& slope = s.slope;
@@ -107,29 +125,30 @@ std::vector<StatusLine> status_lines(const Snapshot& s) {
   const std::string rain = format_clock(o.rain_time, s.dt) + secs;
   add("rain clock", s.run.until >= 0 ? rain + " of " + format_number(s.run.until) + secs : rain,
       kValueStyle, 0, rain);
-  add("dyn. clock", format_clock(o.dynamics_time, s.dt) + secs, kValueStyle, 6);
-  add("step", std::to_string(o.step) + "  (dt " + format_number(s.dt) + secs + ")", kValueStyle, 7,
+  add("dyn. clock", format_clock(o.dynamics_time, s.dt) + secs, kValueStyle, 8);
+  add("step", std::to_string(o.step) + "  (dt " + format_number(s.dt) + secs + ")", kValueStyle, 9,
       std::to_string(o.step));
   const std::string angle = fmt("%g", s.slope_angle) + " deg";
   add("slope",
       s.toe >= 0 ? angle + ", toe x " + fmt("%g", s.toe) + unit_suffix(s.units, "length") : angle,
-      kValueStyle, 8, angle);
+      kValueStyle, 4, angle);
   add("rain I", fmt("%g", s.rain_intensity) + (s.rain_intensity > 0 ? "  (raining)" : "  (dry)"),
       {s.rain_intensity > 0 ? Role::kInfo : Role::kWarn, kBold}, 1);
+  const std::string water = format_number(o.total_water) + unit_suffix(s.units, "mass");
   if (s.has_water_capacity) {
     const bool saturated = slope.mean_saturation >= kSaturated;
-    add("mean S", fmt("%.3f", slope.mean_saturation) + (saturated ? "  (saturated)" : ""),
-        {saturated ? Role::kWater5 : Role::kValue, kBold}, 3, fmt("%.3f", slope.mean_saturation));
+    const std::string saturation = fmt("%.2f", slope.mean_saturation);
+    add("water", water + ", mean S " + saturation + (saturated ? " (saturated)" : ""),
+        {saturated ? Role::kWater5 : Role::kValue, kBold}, 3, water + ", S " + saturation);
     add("r_u",
         fmt("%.2f mean", slope.mean_pore_pressure_ratio) +
             fmt(", %.2f max", slope.max_pore_pressure_ratio),
-        kValueStyle, 4,
+        kValueStyle, 6,
         fmt("%.2f", slope.mean_pore_pressure_ratio) +
             fmt(", max %.2f", slope.max_pore_pressure_ratio));
   } else {  // unbounded water: no saturation, no pore pressure
-    add("water", format_number(o.total_water) + unit_suffix(s.units, "mass") + " total",
-        kValueStyle, 3, format_number(o.total_water));
-    add("r_u", "0  (no capacity)", kValueStyle, 4, "0");
+    add("water", water + " total (no capacity)", kValueStyle, 3, water);
+    add("r_u", "0  (no capacity)", kValueStyle, 6, "0");
   }
   if (std::isnan(slope.min_factor_of_safety)) {
     add("inf-slope FS", "none on a slope", kValueStyle, 2, "none");
@@ -141,10 +160,10 @@ std::vector<StatusLine> status_lines(const Snapshot& s) {
     add("inf-slope FS", least + " min (" + std::to_string(slope.below_one) + " < 1)", {role, kBold},
         2, least + " (" + std::to_string(slope.below_one) + " < 1)");
   }
-  add("eff. mu_s", fmt("%.4f", slope.mean_static_friction) + " slope mean", kValueStyle, 9,
-      fmt("%.4f", slope.mean_static_friction));
-  add("eff. mu_d", fmt("%.4f", slope.mean_dynamic_friction) + " slope mean", kValueStyle, 12,
-      fmt("%.4f", slope.mean_dynamic_friction));
+  const Real mu_s = status_friction(s, s.static_friction_base);
+  const Real mu_d = status_friction(s, s.dynamic_friction_base);
+  add("eff. mu_s", fmt("%.4f", mu_s) + " slope field", kValueStyle, 7, fmt("%.4f", mu_s));
+  add("eff. mu_d", fmt("%.4f", mu_d) + " slope field", kValueStyle, 12, fmt("%.4f", mu_d));
   const std::string ke = format_number(o.kinetic_energy);
   add("kinetic E", ke + (s.units == engine::Units::kCgs ? " erg" : " model units"), kValueStyle, 10,
       ke);
@@ -208,6 +227,17 @@ void bars(CellBuffer& buf, int x, int top, int rows, const std::vector<double>& 
 
 }  // namespace
 
+ChartRows chart_rows(int inner_height) {
+  ChartRows r;
+  int spare = inner_height - 4;  // the two FS rows, the movers and one KE row come first
+  if (spare < 0) return {0, false, false, false};
+  r.rain = spare-- > 0;
+  r.water = spare-- > 0;
+  r.friction = spare-- > 0;
+  r.kinetic_energy = 1 + std::max(0, spare);
+  return r;
+}
+
 void draw_chart(CellBuffer& buf, const Rect& box, const History& history, const Snapshot& s,
                 const Glyphs& g) {
   const Rect in = box.inner();
@@ -240,14 +270,35 @@ void draw_chart(CellBuffer& buf, const Rect& box, const History& history, const 
   draw_box(buf, box, title, g, footer);
   if (in.h < 4) return;
   constexpr int kSafetyRows = 2;
-  const int mov_rows = 1, ke_rows = in.h - kSafetyRows - mov_rows;
-  const int fs_top = in.y + ke_rows + mov_rows;
-  buf.text(in.x, in.y, "KE", kLabelStyle, kLabel, !g.unicode);
-  buf.text(in.x, in.y + ke_rows, "mov", kLabelStyle, kLabel, !g.unicode);
+  const ChartRows rows = chart_rows(in.h);
+  const int fs_top = in.y + in.h - kSafetyRows;
+  int y = in.y;
+  buf.text(in.x, y, "KE", kLabelStyle, kLabel, !g.unicode);
+  bars(buf, in.x + kLabel, y, rows.kinetic_energy, ke, ke_max, {Role::kChartKe, kNone}, g);
+  y += rows.kinetic_energy;
+  buf.text(in.x, y, "mov", kLabelStyle, kLabel, !g.unicode);
+  bars(buf, in.x + kLabel, y++, 1, mov, mov_max, {Role::kChartMoving, kNone}, g);
+  // The slower series, each on 0 .. its largest value of the run so far; a column no frame saw
+  // (friction is noted per frame, as the FS) shows the one before.
+  auto series = [&](const char* label, auto value, Style style) {
+    std::vector<double> v;
+    double max = 0, last = 0;
+    for (const auto& c : cols) {
+      const double x = value(c);
+      if (!std::isnan(x)) last = x;
+      v.push_back(last);
+      max = std::max(max, last);
+    }
+    buf.text(in.x, y, label, kLabelStyle, kLabel, !g.unicode);
+    bars(buf, in.x + kLabel, y++, 1, v, max, style, g);
+  };
+  if (rows.rain)
+    series("rain", [](const Sample& c) { return c.rain_intensity; }, {Role::kInfo, kNone});
+  if (rows.water) series("wat", [](const Sample& c) { return c.water; }, {Role::kWater3, kNone});
+  if (rows.friction)
+    series("mu_s", [](const Sample& c) { return c.friction; }, {Role::kChartSafety, kNone});
   buf.text(in.x, fs_top, "FS>1", kLabelStyle, kLabel, !g.unicode);
   buf.text(in.x, fs_top + 1, " <1", kLabelStyle, kLabel, !g.unicode);
-  bars(buf, in.x + kLabel, in.y, ke_rows, ke, ke_max, {Role::kChartKe, kNone}, g);
-  bars(buf, in.x + kLabel, in.y + ke_rows, mov_rows, mov, mov_max, {Role::kChartMoving, kNone}, g);
   // The least FS on its fixed scale; 1 is the boundary between the two rows. A column no frame
   // saw (the FS is noted per frame, see History) shows the one before: the FS changes slowly.
   constexpr int kEighths = 8 * kSafetyRows;

@@ -32,6 +32,12 @@ struct StatusLine {
 };
 constexpr int kStatusLabelWidth = 13;  // columns before the values
 std::vector<StatusLine> status_lines(const Snapshot& snapshot);
+// The mean of the quenched friction factor f over the surface cells of the sloped ground (x
+// before the toe): the field's, so it does not move when particles leave.
+Real slope_friction_factor(const Snapshot& snapshot);
+// The effective coefficient of the status panel and the strip chart: coefficient x
+// slope_friction_factor x (1 - mean r_u) under effective stress (the particles' mean r_u).
+Real status_friction(const Snapshot& snapshot, Real coefficient);
 // The bottom border of the status box: what "eff." means.
 constexpr std::string_view kStatusNote = "eff. mu = mu f (1 - r_u)";
 void draw_status(CellBuffer& buf, const Rect& box, const Snapshot& snapshot, const Glyphs& glyphs);
@@ -40,12 +46,22 @@ void draw_status(CellBuffer& buf, const Rect& box, const Snapshot& snapshot, con
 void draw_legend(CellBuffer& buf, const Rect& box, const std::vector<LegendEntry>& entries,
                  std::string_view view_title, std::string_view note, const Glyphs& glyphs);
 
-// Kinetic energy and particles moving as bar charts, linear from 0 to the maximum shown in the
-// title; below them, two rows of the slope's least infinite-slope factor of safety on a fixed
-// scale from kChartSafetyLow to kChartSafetyHigh: the upper row ("FS>1") holds the part above
-// 1, so it empties as the least FS reaches 1 and a bar that stays in the lower row ("<1") is
-// below 1.
+// The strip chart, one column per stretch of the run (dynamics clock), top to bottom: kinetic
+// energy and particles moving, linear from 0 to the maximum shown in the title; rain intensity
+// I, total water and the effective static friction (status_friction), each linear from 0 to its
+// largest value in the run; then two rows of the slope's least infinite-slope factor of safety
+// on a fixed scale from kChartSafetyLow to kChartSafetyHigh: the upper row ("FS>1") holds the
+// part above 1, so it empties as the least FS reaches 1 and a bar that stays in the lower row
+// ("<1") is below 1.
 constexpr double kChartSafetyLow = 0.5, kChartSafetyHigh = 1.5;
+// Which rows a chart of `inner_height` rows shows. The priority when rows are short: the two FS
+// rows, the movers and one KE row (4 rows, the least a chart has), then rain, water, friction
+// in that order; rows left over widen the KE chart.
+struct ChartRows {
+  int kinetic_energy = 1;
+  bool rain = true, water = true, friction = true;
+};
+ChartRows chart_rows(int inner_height);
 void draw_chart(CellBuffer& buf, const Rect& box, const History& history, const Snapshot& snapshot,
                 const Glyphs& glyphs);
 

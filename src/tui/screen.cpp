@@ -99,6 +99,7 @@ std::string map_caption(View view, int box_width) {
 Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, History& history,
                    const Glyphs& g) {
   history.note_min_safety(s.slope.min_factor_of_safety);
+  history.note_friction(status_friction(s, s.static_friction_base));
   const Layout layout = compute_layout(buf.width(), buf.height());
   if (layout.too_small) {
     draw_too_small(buf, g);

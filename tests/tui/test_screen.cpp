@@ -40,6 +40,17 @@ Snapshot small_run() {
   s.observables.left = 3;
   s.slope.mean_static_friction = 1.15;
   s.slope.mean_dynamic_friction = 0.65;
+  // The friction field: f = 1.2 on the slope (x < toe = 60), 0.5 on the flat runout beyond.
+  s.static_friction_base = 1.15;
+  s.dynamic_friction_base = 0.65;
+  s.effective_stress = true;
+  s.surface_cell = 1;
+  s.surface_nx = 100;
+  s.surface_ny = 50;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 50; ++j) s.surface_friction_factor.push_back(i < 60 ? 1.2 : 0.5);
+  s.surface_cohesion.assign(s.surface_friction_factor.size(), 0.01);
+  s.observables.total_water = 0.0146;
   s.event_count = 4;
   // cgs, a soil with a capacity, half full; the ground under three particles would fail alone.
   s.units = rainslide::engine::Units::kCgs;
@@ -89,11 +100,12 @@ TEST_CASE("status lines carry the run's numbers with their units", "[screen]") {
   CHECK(value_of(lines, "step") == "1234  (dt 0.010 s)");
   CHECK(value_of(lines, "slope") == "22 deg, toe x 60 cm");
   CHECK(value_of(lines, "rain I") == "0  (dry)");
-  CHECK(value_of(lines, "mean S") == "0.500");
+  CHECK(value_of(lines, "water") == "0.015 g, mean S 0.50");
   CHECK(value_of(lines, "r_u") == "0.26 mean, 0.30 max");
   CHECK(value_of(lines, "inf-slope FS") == "0.950 min (3 < 1)");
-  CHECK(value_of(lines, "eff. mu_s") == "1.1500 slope mean");
-  CHECK(value_of(lines, "eff. mu_d") == "0.6500 slope mean");
+  // mu f (1 - r_u) with f the field's mean over the sloped ground: 1.15 x 1.2 x (1 - 0.26).
+  CHECK(value_of(lines, "eff. mu_s") == "1.0212 slope field");
+  CHECK(value_of(lines, "eff. mu_d") == "0.5772 slope field");
   CHECK(value_of(lines, "kinetic E") == "2.50e-04 erg");
   CHECK(value_of(lines, "moving") == "7  triggered 99");
   CHECK(value_of(lines, "left") == "3  events 4");
@@ -103,6 +115,18 @@ TEST_CASE("status lines carry the run's numbers with their units", "[screen]") {
   for (const auto& l : lines) ranks.insert(l.rank);
   CHECK(ranks.size() == lines.size());
   CHECK(*ranks.rbegin() == static_cast<int>(lines.size()) - 1);
+}
+
+TEST_CASE("the effective friction is the field's: it stays when particles leave", "[screen]") {
+  Snapshot s = small_run();
+  const std::string before = value_of(status_lines(s), "eff. mu_s");
+  // The strongest particles leave (the engine's particle mean would fall); the field stays.
+  for (int k = 0; k < 8; ++k) s.status[static_cast<std::size_t>(k)] = ParticleStatus::kLeft;
+  s.slope.mean_static_friction = 0.4;
+  CHECK(value_of(status_lines(s), "eff. mu_s") == before);
+  CHECK(status_friction(s, 1.0) == Approx(1.2 * (1 - 0.26)));
+  s.effective_stress = false;  // Eq. 9 drivers: no 1 - r_u
+  CHECK(status_friction(s, 1.0) == Approx(1.2));
 }
 
 TEST_CASE("status lines in the paper's units and water", "[screen]") {
@@ -117,7 +141,7 @@ TEST_CASE("status lines in the paper's units and water", "[screen]") {
   CHECK(value_of(lines, "rain clock") == "11.50 of 3000");
   CHECK(value_of(lines, "dyn. clock") == "12.34");
   CHECK(value_of(lines, "slope") == "22 deg");
-  CHECK(value_of(lines, "water") == "123 total");
+  CHECK(value_of(lines, "water") == "123 total (no capacity)");
   CHECK(value_of(lines, "r_u") == "0  (no capacity)");
   CHECK(value_of(lines, "inf-slope FS") == "none on a slope");
   CHECK(value_of(lines, "kinetic E") == "2.50e-04 model units");
@@ -161,8 +185,9 @@ TEST_CASE("the status panel drops or shortens lines - never clips them", "[scree
       CHECK((it->second == line.value || it->second == line.short_value));
     }
     // The lines that matter most for the lesson are there at every size.
-    for (const char* label : {"rain clock", "rain I", "inf-slope FS", "mean S"})
+    for (const char* label : {"rain clock", "rain I", "inf-slope FS", "water"})
       CHECK(drawn.count(label));
+    if (h >= 24) CHECK(drawn.count("slope"));
   }
   // At 100 x 30 all of them, in full.
   CellBuffer b(100, 30);
