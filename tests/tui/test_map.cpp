@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "tui/map.hpp"
 
@@ -284,4 +285,108 @@ TEST_CASE("picking the particle under a click", "[map]") {
   CHECK(pick_particle(s, t, t.col(12), t.row(10)) == 1);
   CHECK_FALSE(pick_particle(s, t, t.col(80), t.row(40)).has_value());  // left: not pickable
   CHECK_FALSE(pick_particle(s, t, 0, 0).has_value());                  // outside the map
+}
+
+// --- The untouched lattice draws uniform at every terminal size (no resampling artefacts) ---
+
+#include "engine/simulation.hpp"
+#include "tui/screen.hpp"
+
+namespace {
+
+// The map cells whose world rectangle lies wholly inside the lattice's footprint
+// [0, nx spacing) x [0, ny spacing): the cells that straddle its edge (one cell wide) may show
+// a part-filled cell, every other one must read the same.
+struct Footprint {
+  int inside = 0;             // cells wholly inside
+  std::set<char32_t> glyphs;  // what they show
+  int particles_outside = 0;  // non-blank cells wholly outside it (must be 0)
+};
+
+Footprint footprint(const CellBuffer& b, const MapTransform& t, double lx, double ly) {
+  Footprint f;
+  const Rect& a = t.area;
+  for (int r = a.y; r < a.y + a.h; ++r) {
+    for (int c = a.x; c < a.x + a.w; ++c) {
+      const double x0 = t.x0 + (c - a.x) * t.per_col, y0 = t.y0 + (r - a.y) * t.per_row;
+      const double x1 = x0 + t.per_col, y1 = y0 + t.per_row;
+      const char32_t g = b.at(c, r).glyph;
+      if (x0 >= 0 && y0 >= 0 && x1 <= lx && y1 <= ly) {
+        ++f.inside;
+        f.glyphs.insert(g);
+      } else if ((x0 >= lx || y0 >= ly || x1 <= 0 || y1 <= 0) && g != U' ' && g != U'┊') {
+        ++f.particles_outside;
+      }
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("the untouched lattice draws uniform at every terminal width and height", "[map]") {
+  for (const char* preset : {"default", "sim3"}) {
+    const rainslide::engine::Simulation sim(rainslide::engine::preset(preset));
+    const Snapshot s = make_snapshot(sim, {});
+    const auto& p = sim.params();
+    const double lx = p.grid_nx * p.grid_spacing, ly = p.grid_ny * p.grid_spacing;
+    for (int h : {20, 24, 30, 48, 60}) {
+      for (int w = 60; w <= 200; ++w) {
+        INFO(preset << " at " << w << " x " << h);
+        for (View view : {View::kState, View::kDensity}) {
+          CellBuffer b(w, h);
+          UiState ui;
+          ui.view = view;
+          History history;
+          const Layout l = draw_screen(b, s, ui, history, unicode_glyphs());
+          const MapTransform t = map_transform(ui, s, l);
+          // Whole spacings per cell at zoom 1, the x0 and y0 on the lattice.
+          const double n = t.per_col / p.grid_spacing;
+          CHECK(n == Approx(std::round(n)));
+          const Footprint f = footprint(b, t, lx, ly);
+          CHECK(f.inside > 0);
+          CHECK(f.particles_outside == 0);
+          // The state view: every cell "at rest" (not sparse); the density view: "as built".
+          const char32_t expected =
+              view == View::kState ? unicode_glyphs().resting : unicode_glyphs().ramp[2];
+          CHECK(f.glyphs == std::set<char32_t>{expected});
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("zoomed in, the lattice shows with regular gaps", "[map]") {
+  const rainslide::engine::Simulation sim(rainslide::engine::preset("default"));
+  const Snapshot s = make_snapshot(sim, {});
+  for (double zoom : {1.5, 2.25, 3.375, 5.0625}) {
+    INFO("zoom " << zoom);
+    Viewport v;
+    v.zoom = zoom;
+    v.centre_x = 25;
+    v.centre_y = 25;
+    const MapTransform t = make_transform({0, 0, 120, 40}, 100, 50, v, 1.0);
+    CellBuffer b(120, 40);
+    draw_map(b, t, s, View::kState, {}, {}, unicode_glyphs());
+    // Along a row inside the lattice the occupied columns come at one period: a cell narrower
+    // than the spacing is spacing / k, so a particle every k columns, exactly.
+    // (Rows narrower than the spacing alternate occupied and empty rows likewise: take the
+    // first occupied row below the top.)
+    std::vector<int> occupied;
+    for (int row = 10; row < 30 && occupied.empty(); ++row)
+      for (int c = 0; c < 120; ++c)
+        if (b.at(c, row).glyph != U' ' && b.at(c, row).glyph != U'┊') occupied.push_back(c);
+    REQUIRE(occupied.size() > 3);
+    std::set<int> gaps;
+    for (std::size_t k = 1; k < occupied.size(); ++k) gaps.insert(occupied[k] - occupied[k - 1]);
+    if (t.per_col >= 1) {
+      CHECK(gaps == std::set<int>{1});  // cells at least a spacing wide: no gap at all
+    } else {
+      CHECK(gaps == std::set<int>{static_cast<int>(std::lround(1 / t.per_col))});
+    }
+    // The density reads the lattice's, 1, wherever a cell lies inside it.
+    draw_map(b, t, s, View::kDensity, {}, {}, unicode_glyphs());
+    const Footprint f = footprint(b, t, 50, 50);
+    CHECK(f.glyphs == std::set<char32_t>{unicode_glyphs().ramp[2]});
+  }
 }
