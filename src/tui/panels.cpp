@@ -198,14 +198,35 @@ void draw_legend(CellBuffer& buf, const Rect& box, const std::vector<LegendEntry
                  std::string_view view_title, std::string_view note, const Glyphs& g) {
   draw_box(buf, box, "legend: " + std::string(view_title), g, note);
   const Rect in = box.inner();
-  for (int k = 0; k < in.h && k < static_cast<int>(entries.size()); ++k) {
-    const auto& e = entries[static_cast<std::size_t>(k)];
-    if (e.glyph == U' ') {
-      buf.text(in.x, in.y + k, e.text, kLabelStyle, in.w, !g.unicode);
-      continue;
+  if (in.empty()) return;
+  const auto n = static_cast<int>(entries.size());
+  if (n <= in.h) {  // one entry a row, in full
+    for (int k = 0; k < n; ++k) {
+      const auto& e = entries[static_cast<std::size_t>(k)];
+      if (e.glyph == U' ') {
+        buf.text(in.x, in.y + k, e.text, kLabelStyle, in.w, !g.unicode);
+        continue;
+      }
+      buf.put(in.x + 1, in.y + k, e.glyph, e.style);
+      buf.text(in.x + 3, in.y + k, e.text, {Role::kDefault, kNone}, in.w - 3, !g.unicode);
     }
-    buf.put(in.x + 1, in.y + k, e.glyph, e.style);
-    buf.text(in.x + 3, in.y + k, e.text, {Role::kDefault, kNone}, in.w - 3, !g.unicode);
+    return;
+  }
+  // Short of rows: the headings go, the glyphs run down two columns in their brief form, so
+  // no class of the scale is lost.
+  std::vector<const LegendEntry*> symbols;
+  for (const auto& e : entries)
+    if (e.glyph != U' ') symbols.push_back(&e);
+  const int per_column = std::max(1, (static_cast<int>(symbols.size()) + 1) / 2);
+  const int column_w = in.w / 2;
+  for (int k = 0; k < static_cast<int>(symbols.size()); ++k) {
+    const int col = k / per_column, row = k % per_column;
+    if (row >= in.h) continue;
+    const LegendEntry& e = *symbols[static_cast<std::size_t>(k)];
+    const int x = in.x + col * column_w;
+    buf.put(x, in.y + row, e.glyph, e.style);
+    buf.text(x + 2, in.y + row, e.brief.empty() ? e.text : e.brief, {Role::kDefault, kNone},
+             column_w - 3, !g.unicode);
   }
 }
 
@@ -405,7 +426,9 @@ std::string follow_line(const Snapshot& s, int i) {
   if (!s.on_slope(i)) return out + " has left the slope";
   const auto k = static_cast<std::size_t>(i);
   if (s.status[k] == engine::ParticleStatus::kMoving) {
-    out += " moving |v| " + format_number(s.speed(i)) + " FS moving";
+    // Sliding, it is held back by dynamic friction (Eq. 11); the static FS (Eq. 2) decides only
+    // when a resting particle starts, so none is shown for a mover.
+    out += " moving |v| " + format_number(s.speed(i)) + ", mu_d governs (no static FS)";
   } else {
     const Real inf = std::numeric_limits<Real>::infinity();
     out += " at rest FS " +

@@ -42,7 +42,8 @@ Real status_friction(const Snapshot& snapshot, Real coefficient);
 constexpr std::string_view kStatusNote = "eff. mu = mu f (1 - r_u)";
 void draw_status(CellBuffer& buf, const Rect& box, const Snapshot& snapshot, const Glyphs& glyphs);
 
-// The note goes into the bottom border (legend_note).
+// The note goes into the bottom border (legend_note). When the entries outnumber the rows, the
+// headings are left out and the glyphs fill two columns with their brief texts.
 void draw_legend(CellBuffer& buf, const Rect& box, const std::vector<LegendEntry>& entries,
                  std::string_view view_title, std::string_view note, const Glyphs& glyphs);
 
@@ -76,7 +77,9 @@ void draw_footer(CellBuffer& buf, const Rect& rect, const UiState& ui, const Gly
 
 // One line about the followed particle, most telling first (the map's border clips the rest):
 // "#12 at rest FS 1.31, inf-slope FS 0.97 S 1.00 r_u 0.31 (3.1, 4.5)"; a moving particle
-// shows its speed and "FS moving" instead of factors of safety that would read as "holds".
+// shows its speed and "mu_d governs (no static FS)": dynamic friction holds it back, and a
+// static factor of safety, which only decides when a resting particle starts, would read as
+// "holds" or "fails" for a particle already sliding.
 std::string follow_line(const Snapshot& snapshot, int particle);
 
 // A clock value with enough decimals for the time step (dt = 0.01 -> 2 decimals).

@@ -115,7 +115,11 @@ std::vector<LegendEntry> ramp_legend(const Glyphs& g, const ViewScale& scale,
       text += format_number(scale.lo + bin * width) + " .. " +
               format_number(scale.lo + (bin + 1) * width);
     }
-    out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, text});
+    const std::string brief =
+        scale.hi > scale.lo ? format_number(scale.lo + bin * width) + ".." +
+                                  format_number(scale.lo + (bin + 1) * width)
+                            : "all " + format_number(scale.lo);
+    out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, text, brief});
   }
   return out;
 }
@@ -158,7 +162,8 @@ void level_legend(std::vector<LegendEntry>& out, const Glyphs& g, std::span<cons
   for (int bin = 5; bin >= 0; --bin)
     out.push_back(
         {level_glyph(g, bin), level_style(bin),
-         with_note(class_range(edges, bin, floor), notes[static_cast<std::size_t>(bin)])});
+         with_note(class_range(edges, bin, floor), notes[static_cast<std::size_t>(bin)]),
+         class_range(edges, bin, floor)});
 }
 
 // The factor-of-safety scale: lowest (fails) first, then flat ground and the movers.
@@ -167,9 +172,12 @@ void safety_legend(std::vector<LegendEntry>& out, const Glyphs& g,
   for (int bin = 0; bin <= 6; ++bin)
     out.push_back(
         {safety_glyph(g, bin), safety_style(bin),
-         with_note(class_range(kSafetyEdges, bin, nullptr), notes[static_cast<std::size_t>(bin)])});
-  out.push_back({safety_glyph(g, kSafetyFlat), safety_style(kSafetyFlat), std::string(flat)});
-  out.push_back({g.moving_slow[0], {Role::kMovingSlow, kBold}, "moving: no FS that holds"});
+         with_note(class_range(kSafetyEdges, bin, nullptr), notes[static_cast<std::size_t>(bin)]),
+         class_range(kSafetyEdges, bin, nullptr)});
+  out.push_back(
+      {safety_glyph(g, kSafetyFlat), safety_style(kSafetyFlat), std::string(flat), "flat"});
+  out.push_back(
+      {g.moving_slow[0], {Role::kMovingSlow, kBold}, "moving: no static FS", "moving"});
 }
 
 }  // namespace
@@ -179,12 +187,14 @@ std::vector<LegendEntry> legend(View view, const Snapshot& s, const ViewScale& s
   std::vector<LegendEntry> out;
   switch (view) {
     case View::kState:
-      out.push_back({g.resting, {Role::kResting, kNone}, "at rest (held by friction)"});
-      out.push_back({g.resting_sparse, {Role::kResting, kNone}, "at rest, sparse (< half)"});
+      out.push_back({g.resting, {Role::kResting, kNone}, "at rest (held by friction)", "at rest"});
+      out.push_back(
+          {g.resting_sparse, {Role::kResting, kNone}, "at rest, sparse (< half)", "sparse"});
       out.push_back({g.moving_slow[0], {Role::kMovingSlow, kBold},
-                     "moving (arrow: heading)"});
+                     "moving (arrow: heading)", "moving"});
       out.push_back({g.moving_fast[0], {Role::kMovingFast, kBold},
-                     "moving fast, |v| >= " + std::to_string(static_cast<int>(kFastSpeed))});
+                     "moving fast, |v| >= " + std::to_string(static_cast<int>(kFastSpeed)),
+                     "fast"});
       break;
     case View::kWater:
       if (s.has_water_capacity) {
@@ -226,17 +236,19 @@ std::vector<LegendEntry> legend(View view, const Snapshot& s, const ViewScale& s
       out.push_back({U' ', {}, "particles per area / initial:"});
       const char* labels[5] = {"< 0.5: thinned", "0.5 .. 0.9", "0.9 .. 1.1: as built",
                                "1.1 .. 1.5", ">= 1.5: piled up"};
-      for (int bin = 4; bin >= 0; --bin) out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, labels[bin]});
+      const char* briefs[5] = {"< 0.5", "0.5..0.9", "0.9..1.1", "1.1..1.5", ">= 1.5"};
+      for (int bin = 4; bin >= 0; --bin)
+        out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, labels[bin], briefs[bin]});
       break;
     }
   }
   if (view == View::kFriction || view == View::kCohesion)
     out.push_back({U' ', {}, "bright: particles on it; dim: bare"});
   if (following) {
-    out.push_back({g.follow, {Role::kFollow, kBold | kReverse}, "followed particle"});
-    out.push_back({g.track, {Role::kTrack, kBold}, "its track"});
+    out.push_back({g.follow, {Role::kFollow, kBold | kReverse}, "followed particle", "followed"});
+    out.push_back({g.track, {Role::kTrack, kBold}, "its track", "track"});
   }
-  if (s.toe >= 0) out.push_back({g.toe, {Role::kToe, kDim}, "toe: runout zone beyond"});
+  if (s.toe >= 0) out.push_back({g.toe, {Role::kToe, kDim}, "toe: runout zone beyond", "toe"});
   return out;
 }
 

@@ -130,6 +130,7 @@ struct LegendEntry {
   char32_t glyph;  // U' ': a heading line, no symbol
   Style style;
   std::string text;
+  std::string brief = {};  // at most 11 characters, for a two-column legend; "": text
 };
 std::vector<LegendEntry> legend(View view, const Snapshot& snapshot, const ViewScale& scale,
                                 const Glyphs& glyphs, bool following);

@@ -256,14 +256,19 @@ TEST_CASE("the ':' line replaces the key hints", "[screen]") {
   CHECK(b.at(8, 29).style.attrs & kReverse);  // the cursor after the text
 }
 
-TEST_CASE("following shows the particle's state in the map border", "[screen]") {
+TEST_CASE("following shows the particle's state in the map's top border", "[screen]") {
   UiState ui;
   set_follow(ui, 0);
   CellBuffer b(100, 30);
   History h;
   draw_screen(b, small_run(), ui, h, unicode_glyphs());
-  // Moving: its speed, and "moving" where a factor of safety would read as "holds".
-  CHECK(b.contains("#0 moving |v| 2.00 FS moving S 0.500 r_u 0.260 (5.0, 25.0)"));
+  // Moving: its speed, and what holds it back (dynamic friction) where a static factor of
+  // safety would read as "holds"; the rest of the line in full from follow_line.
+  CHECK(b.contains("#0 moving |v| 2.00, mu_d governs (no static FS)"));
+  CHECK(follow_line(small_run(), 0) ==
+        "#0 moving |v| 2.00, mu_d governs (no static FS) S 0.500 r_u 0.260 (5.0, 25.0)");
+  // The view's caption stays in the bottom border.
+  CHECK(b.contains(std::string(view_info(View::kState).brief)));
   CHECK_FALSE(b.contains("FS 1.50"));
   CHECK(b.contains("followed particle"));
   set_follow(ui, 3);

@@ -227,7 +227,7 @@ TEST_CASE("both FS legends: which FS, the same bins, flat and moving apart", "[v
                                              "1.5 .. 2",
                                              ">= 2: safe",
                                              "flat runout: no slope",
-                                             "moving: no FS that holds",
+                                             "moving: no static FS",
                                              "toe: runout zone beyond"};
   CHECK(texts(ground) == ground_text);
   REQUIRE(particle.size() == ground.size());
