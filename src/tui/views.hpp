@@ -51,7 +51,7 @@ constexpr std::array<ViewInfo, kViewCount> kViews{{
      "ground FS; below 1 fails"},
     {View::kSafety, "particle FS (Eq. 2)",
      "FS = resisting / driving force with the contact forces; below 1 it slides",
-     "FS = resist/drive; <1 slides"},
+     "FS resist/drive, <1 slides"},
     {View::kFriction, "static friction field",
      "local mu_s = mu_s f: the quenched factor f, fixed bins over its range 1 -/+ spread",
      "friction factor f, fixed"},

@@ -396,3 +396,32 @@ TEST_CASE("log lines wrap at word boundaries - newest at the bottom", "[screen]"
   CHECK(b.row_text(2, 1, 28).rfind("> 2.00 a long script message", 0) == 0);
   CHECK(b.row_text(3, 1, 28).rfind("    that needs two rows", 0) == 0);
 }
+
+TEST_CASE("the strip chart shows rain, water and friction rows as room allows", "[screen]") {
+  // chart_rows: the four rows every chart has, then rain, water, friction, then wider KE.
+  CHECK(chart_rows(4).kinetic_energy == 1);
+  CHECK_FALSE(chart_rows(4).rain);
+  CHECK((chart_rows(5).rain && !chart_rows(5).water));
+  CHECK((chart_rows(7).friction && chart_rows(7).kinetic_energy == 1));
+  CHECK(chart_rows(9).kinetic_energy == 3);
+  auto labels = [](int w, int h) {
+    CellBuffer b(w, h);
+    UiState ui;
+    History history;
+    for (int k = 0; k < 40; ++k)
+      history.push({.time = 0.01 * k, .kinetic_energy = 0, .moving = 0, .min_safety = 1.3,
+                    .rain_intensity = 1, .water = 0.001 * k});
+    const Layout l = draw_screen(b, small_run(), ui, history, unicode_glyphs());
+    std::set<std::string> out;
+    const Rect in = l.chart.inner();
+    for (int y = in.y; y < in.y + in.h; ++y) {
+      std::string label = b.row_text(y, in.x, 4);
+      while (!label.empty() && label.back() == ' ') label.pop_back();
+      if (!label.empty()) out.insert(label);
+    }
+    return out;
+  };
+  CHECK(labels(160, 48) == std::set<std::string>{"KE", "mov", "rain", "wat", "mu_s", "FS>1", " <1"});
+  CHECK(labels(kMinWidth, kMinHeight) == std::set<std::string>{"KE", "mov", "FS>1", " <1"});
+  CHECK(labels(100, 30) == std::set<std::string>{"KE", "mov", "rain", "FS>1", " <1"});
+}

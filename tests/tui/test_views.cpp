@@ -258,3 +258,142 @@ TEST_CASE("numbers are formatted compactly", "[views]") {
   CHECK(format_number(0.0001234) == "1.23e-04");
   CHECK(format_number(std::numeric_limits<double>::infinity()) == "inf");
 }
+
+// --- One table: names and captions; fixed scales from the parameters; legend = map ---
+
+#include <fstream>
+#include <sstream>
+
+#include "tui/map.hpp"
+#include "tui/screen.hpp"
+
+namespace {
+std::string read_doc(const char* relative) {
+  std::ifstream in(std::string(RAINSLIDE_SOURCE_DIR) + "/" + relative);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A 20 x 10 slope with one resting particle at (5, 5) and a uniform surface field.
+Snapshot field_slope(double friction_factor, double cohesion) {
+  Snapshot s;
+  s.slope_length = 20;
+  s.slope_width = 10;
+  s.grid_spacing = 1;
+  s.static_friction_base = 1.15;
+  s.friction_spread = 0.6;
+  s.cohesion_low = 0.01;
+  s.cohesion_noise = 0.01;
+  s.surface_cell = 1;
+  s.surface_nx = 20;
+  s.surface_ny = 10;
+  s.surface_friction_factor.assign(200, friction_factor);
+  s.surface_cohesion.assign(200, cohesion);
+  s.x = {5};
+  s.y = {5};
+  s.vx = s.vy = {0};
+  s.water_ratio = s.saturation = s.pore_pressure_ratio = {0};
+  s.safety = s.infinite_slope_safety = {3};
+  s.static_friction = {1.15};
+  s.cohesion = {cohesion};
+  s.status = {rainslide::engine::ParticleStatus::kResting};
+  return s;
+}
+
+// The glyph the map draws for the field value at the particle's cell.
+char32_t map_glyph(View view, const Snapshot& s) {
+  const MapTransform t = make_transform({0, 0, 20, 5}, 20, 10, Viewport{}, 1);
+  CellBuffer b(20, 5);
+  draw_map(b, t, s, view, view_scale(view, s), {}, unicode_glyphs());
+  return b.at(t.col(5), t.row(5)).glyph;
+}
+
+// The legend entry whose text starts with `prefix`.
+const LegendEntry* entry(const std::vector<LegendEntry>& entries, const std::string& prefix) {
+  for (const auto& e : entries)
+    if (e.text.rfind(prefix, 0) == 0) return &e;
+  return nullptr;
+}
+}  // namespace
+
+TEST_CASE("every view has a caption, in the help and in the docs", "[views]") {
+  const std::string docs = read_doc("docs/classroom.md");
+  REQUIRE_FALSE(docs.empty());
+  CellBuffer help(200, 60);
+  draw_help(help, unicode_glyphs());
+  std::set<std::string_view> names;
+  for (int k = 0; k < kViewCount; ++k) {
+    const ViewInfo& v = view_info(static_cast<View>(k));
+    INFO(v.name);
+    CHECK(v.view == static_cast<View>(k));
+    names.insert(v.name);
+    CHECK_FALSE(v.caption.empty());
+    CHECK_FALSE(v.brief.empty());
+    CHECK(static_cast<int>(v.brief.size()) <= kBriefCaption);
+    CHECK(v.caption.size() + 6 <= 114);  // the map box at 160 columns shows it whole
+    for (char c : v.caption) CHECK(static_cast<unsigned char>(c) < 0x80);  // TERM=linux
+    CHECK(help.contains(std::string(v.caption)));
+    CHECK(docs.find(std::string(v.caption)) != std::string::npos);
+  }
+  CHECK(names.size() == static_cast<std::size_t>(kViewCount));
+}
+
+TEST_CASE("the friction and cohesion scales come from the parameters, not the frame", "[views]") {
+  // Two frames whose fields span different ranges: the same scale, the same legend.
+  Snapshot narrow = field_slope(1.0, 0.015);
+  Snapshot wide = field_slope(1.0, 0.015);
+  wide.surface_friction_factor[7] = 0.41;
+  wide.surface_friction_factor[8] = 1.59;
+  narrow.surface_friction_factor[7] = 0.99;
+  for (View view : {View::kFriction, View::kCohesion}) {
+    const ViewScale a = view_scale(view, narrow), b = view_scale(view, wide);
+    CHECK(a.lo == b.lo);
+    CHECK(a.hi == b.hi);
+    std::vector<std::string> ta, tb;
+    for (const auto& e : legend(view, narrow, a, unicode_glyphs(), false)) ta.push_back(e.text);
+    for (const auto& e : legend(view, wide, b, unicode_glyphs(), false)) tb.push_back(e.text);
+    CHECK(ta == tb);
+  }
+  // The ranges the engine draws the fields from (surface.hpp): f in 1 -/+ spread, c' in
+  // [c, c + noise).
+  CHECK(view_scale(View::kFriction, narrow).lo == Approx(0.4));
+  CHECK(view_scale(View::kFriction, narrow).hi == Approx(1.6));
+  CHECK(view_scale(View::kCohesion, narrow).lo == Approx(0.01));
+  CHECK(view_scale(View::kCohesion, narrow).hi == Approx(0.02));
+}
+
+TEST_CASE("a field value gets the glyph its legend bin shows", "[views]") {
+  // Friction: five bins of 0.24 over [0.4, 1.6], written from the parameters here.
+  const double edges[6] = {0.4, 0.64, 0.88, 1.12, 1.36, 1.6};
+  for (int k = 0; k < 5; ++k) {
+    const Snapshot s = field_slope((edges[k] + edges[k + 1]) / 2, 0.015);
+    const auto entries = legend(View::kFriction, s, view_scale(View::kFriction, s),
+                                unicode_glyphs(), false);
+    const LegendEntry* e = entry(entries, "f " + format_number(edges[k]) + " .. ");
+    REQUIRE(e);
+    CHECK(map_glyph(View::kFriction, s) == e->glyph);
+  }
+  // Cohesion: bins of 0.002 over [0.01, 0.02].
+  for (int k = 0; k < 5; ++k) {
+    const double lo = 0.01 + 0.002 * k;
+    const Snapshot s = field_slope(1.0, lo + 0.001);
+    const auto entries = legend(View::kCohesion, s, view_scale(View::kCohesion, s),
+                                unicode_glyphs(), false);
+    const LegendEntry* e = entry(entries, format_number(lo) + " .. ");
+    REQUIRE(e);
+    CHECK(map_glyph(View::kCohesion, s) == e->glyph);
+  }
+  // The FS views: a resting particle of FS 0.95 and 1.3 shows the "0.9 .. 1" and "1.25 .. 1.5"
+  // glyphs of the legend.
+  for (auto [fs, range] : {std::pair{0.95, "0.9 .. 1"}, std::pair{1.3, "1.25 .. 1.5"}}) {
+    Snapshot s = field_slope(1.0, 0.015);
+    s.safety = s.infinite_slope_safety = {fs};
+    for (View view : {View::kSafety, View::kInfiniteSlopeSafety}) {
+      const auto entries = legend(view, s, {}, unicode_glyphs(), false);
+      const LegendEntry* e = entry(entries, range);
+      REQUIRE(e);
+      CHECK(map_glyph(view, s) == e->glyph);
+    }
+  }
+}
