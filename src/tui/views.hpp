@@ -35,7 +35,7 @@ struct ViewInfo {
   std::string_view caption;  // one line: what the view shows and how to read it (ASCII)
   std::string_view brief;    // the caption in at most kBriefCaption characters (narrow maps)
 };
-constexpr int kBriefCaption = 26;  // the bottom border of the narrowest map (60 columns)
+constexpr int kBriefCaption = 24;  // the bottom border of the narrowest map (60 columns)
 constexpr std::array<ViewInfo, kViewCount> kViews{{
     {View::kState, "at rest / moving",
      "what holds and what slides: dots rest, arrows move (heading; double: fast)",
@@ -51,7 +51,7 @@ constexpr std::array<ViewInfo, kViewCount> kViews{{
      "ground FS; below 1 fails"},
     {View::kSafety, "particle FS (Eq. 2)",
      "FS = resisting / driving force with the contact forces; below 1 it slides",
-     "FS resist/drive, <1 slides"},
+     "FS: below 1 it slides"},
     {View::kFriction, "static friction field",
      "local mu_s = mu_s f: the quenched factor f, fixed bins over its range 1 -/+ spread",
      "friction factor f, fixed"},

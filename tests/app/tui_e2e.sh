@@ -104,7 +104,7 @@ pass "live view started and paused"
 # 2. Map, status and legend.
 screen | grep -q 'slope: at rest / moving' || fail "no map title"
 screen | grep -q '●' || fail "no particles on the map"
-for label in 'rain clock' 'dyn. clock' 'step' 'slope' 'rain I' 'mean S' 'r_u' 'inf-slope FS' \
+for label in 'rain clock' 'dyn. clock' 'step' 'slope' 'rain I' 'water' 'r_u' 'inf-slope FS' \
   'eff. mu_s' 'eff. mu_d' 'kinetic E' 'moving' 'left'; do
   screen | grep -q "$label" || fail "status lacks '$label'"
 done
@@ -152,8 +152,8 @@ legend_bins() { screen | sed -n 's/.*│ \(. [^│]*\)│$/\1/p' | grep -E '\.\.
 declare -A must=(
   ['water content']='saturation S = water/capacity|>= 0.99: saturated|0.4 .. 0.6|fixed bins, mean/cell'
   ['pore pressure r_u']='r_u = u / sigma_n at the base|lags the water|0.2 .. 0.3|>= 0.5: near saturated'
-  ['infinite-slope FS']='the ground alone, no contacts|0.9 .. 1: neighbours hold it|1 .. 1.1: just holds|flat runout: no slope|moving: no FS that holds|TRIGRS, fixed, min/cell'
-  ['particle FS (Eq. 2)']='Eq. 2 with the contact forces|0.9 .. 1: slides|1 .. 1.1: just holds|moving: no FS that holds|fixed bins, min/cell'
+  ['infinite-slope FS']='the ground alone, no contacts|0.9 .. 1: neighbours hold it|1 .. 1.1: just holds|flat runout: no slope|moving: no static FS|TRIGRS, fixed, min/cell'
+  ['particle FS (Eq. 2)']='Eq. 2 with the contact forces|0.9 .. 1: slides|1 .. 1.1: just holds|moving: no static FS|fixed bins, min/cell'
 )
 for view in 'water content' 'pore pressure r_u' 'infinite-slope FS' 'particle FS (Eq. 2)' \
   'static friction field' 'cohesion field' 'particle density' 'at rest / moving'; do
@@ -203,7 +203,7 @@ screen | grep -q 'need ' || fail "the size notice does not say what it needs"
 pass "30 x 8 shows the size notice"
 tm resize-window -t "$T" -x 80 -y 24
 wait_for 'slope: at rest / moving' 5
-for label in 'rain clock' 'rain I' 'inf-slope FS' 'mean S'; do
+for label in 'rain clock' 'rain I' 'inf-slope FS' 'water' 'slope'; do
   screen | grep -q "$label" || fail "80 x 24: status lacks '$label'"
 done
 screen | grep -q 'legend: ' || fail "80 x 24: no legend"
