@@ -7,24 +7,17 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/units.hpp"
+
 namespace rainslide::tui {
 
-std::string_view view_name(View view) {
-  switch (view) {
-    case View::kState: return "at rest / moving";
-    case View::kWater: return "water content";
-    case View::kPorePressure:
-      return "pore pressure r_u";
-    case View::kInfiniteSlopeSafety:
-      return "infinite-slope FS";
-    case View::kSafety:
-      return "particle FS (Eq. 2)";
-    case View::kFriction: return "static friction field";
-    case View::kCohesion: return "cohesion field";
-    case View::kDensity: return "particle density";
-  }
-  return "?";
+const ViewInfo& view_info(View view) {
+  for (const auto& v : kViews)
+    if (v.view == view) return v;
+  return kViews[0];
 }
+
+std::string_view view_name(View view) { return view_info(view).name; }
 
 View next_view(View view) { return static_cast<View>((static_cast<int>(view) + 1) % kViewCount); }
 View previous_view(View view) {
@@ -62,24 +55,11 @@ Style safety_style(int bin) {
 }
 
 ViewScale view_scale(View view, const Snapshot& s) {
-  Real lo = std::numeric_limits<Real>::infinity(), hi = -lo;
-  auto take = [&](Real v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  };
   switch (view) {
-    case View::kFriction:
-      for (Real f : s.surface_friction_factor) take(f * s.static_friction_base);
-      break;
-    case View::kCohesion:
-      for (Real c : s.surface_cohesion) take(c);
-      break;
-    default:
-      return {};
+    case View::kFriction: return {1 - s.friction_spread, 1 + s.friction_spread};
+    case View::kCohesion: return {s.cohesion_low, s.cohesion_low + s.cohesion_noise};
+    default: return {};
   }
-  if (lo > hi) return {};
-  return {lo, hi};
 }
 
 int ramp_bin(Real value, const ViewScale& scale) {
@@ -121,19 +101,25 @@ std::string format_number(Real value) {
 
 namespace {
 
-std::vector<LegendEntry> ramp_legend(const Glyphs& g, const ViewScale& scale, std::string_view unit) {
+// Highest bin first; `prefix` names the quantity binned ("f " for the friction factor).
+std::vector<LegendEntry> ramp_legend(const Glyphs& g, const ViewScale& scale,
+                                     std::string_view prefix) {
   std::vector<LegendEntry> out;
   const Real width = (scale.hi - scale.lo) / 5;
   for (int bin = 4; bin >= 0; --bin) {
-    std::string text;
+    std::string text(prefix);
     if (!(scale.hi > scale.lo)) {
       if (bin != 2) continue;
-      text = "all " + format_number(scale.lo);
+      text += "all " + format_number(scale.lo) + " (uniform)";
     } else {
-      text = format_number(scale.lo + bin * width) + " .. " + format_number(scale.lo + (bin + 1) * width);
+      text += format_number(scale.lo + bin * width) + " .. " +
+              format_number(scale.lo + (bin + 1) * width);
     }
-    if (!unit.empty()) text += " " + std::string(unit);
-    out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, text});
+    const std::string brief =
+        scale.hi > scale.lo ? format_number(scale.lo + bin * width) + ".." +
+                                  format_number(scale.lo + (bin + 1) * width)
+                            : "all " + format_number(scale.lo);
+    out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, text, brief});
   }
   return out;
 }
@@ -161,13 +147,23 @@ std::string with_note(std::string range, std::string_view note) {
   return range + ": " + std::string(note);
 }
 
+// The unit of a force in the legend ("" in the paper's unnamed units).
+std::string unit_note(engine::Units units) {
+  if (units != engine::Units::kCgs) return "";
+  std::string out(" [");
+  out += engine::unit_label(units, "force");
+  out.push_back(']');
+  return out;
+}
+
 // The water and pore-pressure scales: six classes, highest (wettest) first.
 void level_legend(std::vector<LegendEntry>& out, const Glyphs& g, std::span<const Real> edges,
                   const char* floor, const std::array<std::string_view, 6>& notes) {
   for (int bin = 5; bin >= 0; --bin)
     out.push_back(
         {level_glyph(g, bin), level_style(bin),
-         with_note(class_range(edges, bin, floor), notes[static_cast<std::size_t>(bin)])});
+         with_note(class_range(edges, bin, floor), notes[static_cast<std::size_t>(bin)]),
+         class_range(edges, bin, floor)});
 }
 
 // The factor-of-safety scale: lowest (fails) first, then flat ground and the movers.
@@ -176,9 +172,12 @@ void safety_legend(std::vector<LegendEntry>& out, const Glyphs& g,
   for (int bin = 0; bin <= 6; ++bin)
     out.push_back(
         {safety_glyph(g, bin), safety_style(bin),
-         with_note(class_range(kSafetyEdges, bin, nullptr), notes[static_cast<std::size_t>(bin)])});
-  out.push_back({safety_glyph(g, kSafetyFlat), safety_style(kSafetyFlat), std::string(flat)});
-  out.push_back({g.moving_slow[0], {Role::kMovingSlow, kBold}, "moving: no FS that holds"});
+         with_note(class_range(kSafetyEdges, bin, nullptr), notes[static_cast<std::size_t>(bin)]),
+         class_range(kSafetyEdges, bin, nullptr)});
+  out.push_back(
+      {safety_glyph(g, kSafetyFlat), safety_style(kSafetyFlat), std::string(flat), "flat"});
+  out.push_back(
+      {g.moving_slow[0], {Role::kMovingSlow, kBold}, "moving: no static FS", "moving"});
 }
 
 }  // namespace
@@ -188,12 +187,14 @@ std::vector<LegendEntry> legend(View view, const Snapshot& s, const ViewScale& s
   std::vector<LegendEntry> out;
   switch (view) {
     case View::kState:
-      out.push_back({g.resting, {Role::kResting, kNone}, "at rest (held by friction)"});
-      out.push_back({g.resting_sparse, {Role::kResting, kNone}, "at rest, sparse (< half)"});
+      out.push_back({g.resting, {Role::kResting, kNone}, "at rest (held by friction)", "at rest"});
+      out.push_back(
+          {g.resting_sparse, {Role::kResting, kNone}, "at rest, sparse (< half)", "sparse"});
       out.push_back({g.moving_slow[0], {Role::kMovingSlow, kBold},
-                     "moving (arrow: heading)"});
+                     "moving (arrow: heading)", "moving"});
       out.push_back({g.moving_fast[0], {Role::kMovingFast, kBold},
-                     "moving fast, |v| >= " + std::to_string(static_cast<int>(kFastSpeed))});
+                     "moving fast, |v| >= " + std::to_string(static_cast<int>(kFastSpeed)),
+                     "fast"});
       break;
     case View::kWater:
       if (s.has_water_capacity) {
@@ -224,28 +225,30 @@ std::vector<LegendEntry> legend(View view, const Snapshot& s, const ViewScale& s
                     "nothing pushes (flat, alone)");
       break;
     case View::kFriction:
-      out.push_back({U' ', {}, "local mu_s = Eq. 9 x quenched factor:"});
-      for (auto& e : ramp_legend(g, scale, "")) out.push_back(std::move(e));
+      out.push_back({U' ', {}, "mu_s f, mu_s " + format_number(s.static_friction_base) + " now:"});
+      for (auto& e : ramp_legend(g, scale, "f ")) out.push_back(std::move(e));
       break;
     case View::kCohesion:
-      out.push_back({U' ', {}, "quenched cohesion c':"});
+      out.push_back({U' ', {}, "c' = c + noise u" + unit_note(s.units) + ":"});
       for (auto& e : ramp_legend(g, scale, "")) out.push_back(std::move(e));
       break;
     case View::kDensity: {
       out.push_back({U' ', {}, "particles per area / initial:"});
       const char* labels[5] = {"< 0.5: thinned", "0.5 .. 0.9", "0.9 .. 1.1: as built",
                                "1.1 .. 1.5", ">= 1.5: piled up"};
-      for (int bin = 4; bin >= 0; --bin) out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, labels[bin]});
+      const char* briefs[5] = {"< 0.5", "0.5..0.9", "0.9..1.1", "1.1..1.5", ">= 1.5"};
+      for (int bin = 4; bin >= 0; --bin)
+        out.push_back({g.ramp[bin], {ramp_role(bin), kNone}, labels[bin], briefs[bin]});
       break;
     }
   }
   if (view == View::kFriction || view == View::kCohesion)
     out.push_back({U' ', {}, "bright: particles on it; dim: bare"});
   if (following) {
-    out.push_back({g.follow, {Role::kFollow, kBold | kReverse}, "followed particle"});
-    out.push_back({g.track, {Role::kTrack, kBold}, "its track"});
+    out.push_back({g.follow, {Role::kFollow, kBold | kReverse}, "followed particle", "followed"});
+    out.push_back({g.track, {Role::kTrack, kBold}, "its track", "track"});
   }
-  if (s.toe >= 0) out.push_back({g.toe, {Role::kToe, kDim}, "toe: runout zone beyond"});
+  if (s.toe >= 0) out.push_back({g.toe, {Role::kToe, kDim}, "toe: runout zone beyond", "toe"});
   return out;
 }
 
@@ -261,7 +264,9 @@ std::string legend_note(View view, const Snapshot& s) {
       return "fixed bins, min/cell";
     case View::kFriction:
     case View::kCohesion:
-      return "scaled to this run";
+      return "fixed: the field's range";
+    case View::kDensity:
+      return "fixed bins, site areas";
     default:
       return "";
   }

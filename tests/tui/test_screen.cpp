@@ -40,6 +40,17 @@ Snapshot small_run() {
   s.observables.left = 3;
   s.slope.mean_static_friction = 1.15;
   s.slope.mean_dynamic_friction = 0.65;
+  // The friction field: f = 1.2 on the slope (x < toe = 60), 0.5 on the flat runout beyond.
+  s.static_friction_base = 1.15;
+  s.dynamic_friction_base = 0.65;
+  s.effective_stress = true;
+  s.surface_cell = 1;
+  s.surface_nx = 100;
+  s.surface_ny = 50;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 50; ++j) s.surface_friction_factor.push_back(i < 60 ? 1.2 : 0.5);
+  s.surface_cohesion.assign(s.surface_friction_factor.size(), 0.01);
+  s.observables.total_water = 0.0146;
   s.event_count = 4;
   // cgs, a soil with a capacity, half full; the ground under three particles would fail alone.
   s.units = rainslide::engine::Units::kCgs;
@@ -89,11 +100,12 @@ TEST_CASE("status lines carry the run's numbers with their units", "[screen]") {
   CHECK(value_of(lines, "step") == "1234  (dt 0.010 s)");
   CHECK(value_of(lines, "slope") == "22 deg, toe x 60 cm");
   CHECK(value_of(lines, "rain I") == "0  (dry)");
-  CHECK(value_of(lines, "mean S") == "0.500");
+  CHECK(value_of(lines, "water") == "0.015 g, mean S 0.50");
   CHECK(value_of(lines, "r_u") == "0.26 mean, 0.30 max");
   CHECK(value_of(lines, "inf-slope FS") == "0.950 min (3 < 1)");
-  CHECK(value_of(lines, "eff. mu_s") == "1.1500 slope mean");
-  CHECK(value_of(lines, "eff. mu_d") == "0.6500 slope mean");
+  // mu f (1 - r_u) with f the field's mean over the sloped ground: 1.15 x 1.2 x (1 - 0.26).
+  CHECK(value_of(lines, "eff. mu_s") == "1.0212 slope field");
+  CHECK(value_of(lines, "eff. mu_d") == "0.5772 slope field");
   CHECK(value_of(lines, "kinetic E") == "2.50e-04 erg");
   CHECK(value_of(lines, "moving") == "7  triggered 99");
   CHECK(value_of(lines, "left") == "3  events 4");
@@ -103,6 +115,18 @@ TEST_CASE("status lines carry the run's numbers with their units", "[screen]") {
   for (const auto& l : lines) ranks.insert(l.rank);
   CHECK(ranks.size() == lines.size());
   CHECK(*ranks.rbegin() == static_cast<int>(lines.size()) - 1);
+}
+
+TEST_CASE("the effective friction is the field's: it stays when particles leave", "[screen]") {
+  Snapshot s = small_run();
+  const std::string before = value_of(status_lines(s), "eff. mu_s");
+  // The strongest particles leave (the engine's particle mean would fall); the field stays.
+  for (int k = 0; k < 8; ++k) s.status[static_cast<std::size_t>(k)] = ParticleStatus::kLeft;
+  s.slope.mean_static_friction = 0.4;
+  CHECK(value_of(status_lines(s), "eff. mu_s") == before);
+  CHECK(status_friction(s, 1.0) == Approx(1.2 * (1 - 0.26)));
+  s.effective_stress = false;  // Eq. 9 drivers: no 1 - r_u
+  CHECK(status_friction(s, 1.0) == Approx(1.2));
 }
 
 TEST_CASE("status lines in the paper's units and water", "[screen]") {
@@ -117,7 +141,7 @@ TEST_CASE("status lines in the paper's units and water", "[screen]") {
   CHECK(value_of(lines, "rain clock") == "11.50 of 3000");
   CHECK(value_of(lines, "dyn. clock") == "12.34");
   CHECK(value_of(lines, "slope") == "22 deg");
-  CHECK(value_of(lines, "water") == "123 total");
+  CHECK(value_of(lines, "water") == "123 total (no capacity)");
   CHECK(value_of(lines, "r_u") == "0  (no capacity)");
   CHECK(value_of(lines, "inf-slope FS") == "none on a slope");
   CHECK(value_of(lines, "kinetic E") == "2.50e-04 model units");
@@ -161,8 +185,9 @@ TEST_CASE("the status panel drops or shortens lines - never clips them", "[scree
       CHECK((it->second == line.value || it->second == line.short_value));
     }
     // The lines that matter most for the lesson are there at every size.
-    for (const char* label : {"rain clock", "rain I", "inf-slope FS", "mean S"})
+    for (const char* label : {"rain clock", "rain I", "inf-slope FS", "water"})
       CHECK(drawn.count(label));
+    if (h >= 24) CHECK(drawn.count("slope"));
   }
   // At 100 x 30 all of them, in full.
   CellBuffer b(100, 30);
@@ -231,14 +256,19 @@ TEST_CASE("the ':' line replaces the key hints", "[screen]") {
   CHECK(b.at(8, 29).style.attrs & kReverse);  // the cursor after the text
 }
 
-TEST_CASE("following shows the particle's state in the map border", "[screen]") {
+TEST_CASE("following shows the particle's state in the map's top border", "[screen]") {
   UiState ui;
   set_follow(ui, 0);
   CellBuffer b(100, 30);
   History h;
   draw_screen(b, small_run(), ui, h, unicode_glyphs());
-  // Moving: its speed, and "moving" where a factor of safety would read as "holds".
-  CHECK(b.contains("#0 moving |v| 2.00 FS moving S 0.500 r_u 0.260 (5.0, 25.0)"));
+  // Moving: its speed, and what holds it back (dynamic friction) where a static factor of
+  // safety would read as "holds"; the rest of the line in full from follow_line.
+  CHECK(b.contains("#0 moving |v| 2.00, mu_d governs (no static FS)"));
+  CHECK(follow_line(small_run(), 0) ==
+        "#0 moving |v| 2.00, mu_d governs (no static FS) S 0.500 r_u 0.260 (5.0, 25.0)");
+  // The view's caption stays in the bottom border.
+  CHECK(b.contains(std::string(view_info(View::kState).brief)));
   CHECK_FALSE(b.contains("FS 1.50"));
   CHECK(b.contains("followed particle"));
   set_follow(ui, 3);
@@ -365,4 +395,33 @@ TEST_CASE("log lines wrap at word boundaries - newest at the bottom", "[screen]"
   CHECK(b.row_text(1, 1, 28).rfind("- 1.00 old line", 0) == 0);
   CHECK(b.row_text(2, 1, 28).rfind("> 2.00 a long script message", 0) == 0);
   CHECK(b.row_text(3, 1, 28).rfind("    that needs two rows", 0) == 0);
+}
+
+TEST_CASE("the strip chart shows rain, water and friction rows as room allows", "[screen]") {
+  // chart_rows: the four rows every chart has, then rain, water, friction, then wider KE.
+  CHECK(chart_rows(4).kinetic_energy == 1);
+  CHECK_FALSE(chart_rows(4).rain);
+  CHECK((chart_rows(5).rain && !chart_rows(5).water));
+  CHECK((chart_rows(7).friction && chart_rows(7).kinetic_energy == 1));
+  CHECK(chart_rows(9).kinetic_energy == 3);
+  auto labels = [](int w, int h) {
+    CellBuffer b(w, h);
+    UiState ui;
+    History history;
+    for (int k = 0; k < 40; ++k)
+      history.push({.time = 0.01 * k, .kinetic_energy = 0, .moving = 0, .min_safety = 1.3,
+                    .rain_intensity = 1, .water = 0.001 * k});
+    const Layout l = draw_screen(b, small_run(), ui, history, unicode_glyphs());
+    std::set<std::string> out;
+    const Rect in = l.chart.inner();
+    for (int y = in.y; y < in.y + in.h; ++y) {
+      std::string label = b.row_text(y, in.x, 4);
+      while (!label.empty() && label.back() == ' ') label.pop_back();
+      if (!label.empty()) out.insert(label);
+    }
+    return out;
+  };
+  CHECK(labels(160, 48) == std::set<std::string>{"KE", "mov", "rain", "wat", "mu_s", "FS>1", " <1"});
+  CHECK(labels(kMinWidth, kMinHeight) == std::set<std::string>{"KE", "mov", "FS>1", " <1"});
+  CHECK(labels(100, 30) == std::set<std::string>{"KE", "mov", "rain", "FS>1", " <1"});
 }
