@@ -5,11 +5,13 @@
 #include <memory>
 #include <sstream>
 
+#include "engine/units.hpp"
 #include "export/plots.hpp"
 #include "export/run_folder.hpp"
 #include "export/run_writer.hpp"
 #include "export/xyz.hpp"
 #include "script/scenario.hpp"
+#include "tui/views.hpp"
 
 namespace rainslide::app {
 namespace {
@@ -167,19 +169,22 @@ PauseRequest Runner::take_pause_request() {
 
 void Runner::note_events() {
   const auto& events = simulation_->events();
+  const engine::Units units = simulation_->params().units;
+  const auto number = [](double v) { return tui::format_number(v); };
   if (events.size() > events_noted_ && !event_start_noted_) {
     const auto& e = events.back();
     std::ostringstream m;
-    m << "event " << e.id << " starts: particle " << e.first_particle << " at (" << e.first_x
-      << ", " << e.first_y << ")";
+    m << "event " << e.id << " starts: particle " << e.first_particle << " at x " << number(e.first_x)
+      << ", y " << number(e.first_y) << " " << engine::unit_label(units, "length");
     log(LogLine::Kind::kEvent, m.str());
     event_start_noted_ = true;
   }
   if (events.size() > events_noted_ && !events.back().ongoing()) {
     const auto& e = events.back();
     std::ostringstream m;
-    m << "event " << e.id << " ends: " << e.particles << " particles, " << e.left
-      << " left the slope, peak KE " << e.peak_kinetic_energy;
+    m << "event " << e.id << " ends: " << e.particles << (e.particles == 1 ? " particle, " : " particles, ")
+      << e.left << " left the slope, peak KE " << number(e.peak_kinetic_energy) << " "
+      << engine::unit_label(units, "energy");
     log(LogLine::Kind::kEvent, m.str());
     events_noted_ = events.size();
     event_start_noted_ = false;

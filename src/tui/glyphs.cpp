@@ -10,7 +10,7 @@ const Glyphs& unicode_glyphs() {
       U'●', U'•',
       {U'→', U'↘', U'↓', U'↙', U'←', U'↖', U'↑', U'↗'},
       {U'⇒', U'⇘', U'⇓', U'⇙', U'⇐', U'⇖', U'⇑', U'⇗'},
-      U'@', U'·',
+      U'@', U'∘',  // the track: a glyph no scale uses
       {U'·', U'░', U'▒', U'▓', U'█'},
       {U'·', U'░', U'▒', U'▓', U'█', U'≈'},
       {U'█', U'▓', U'▒', U'░', U'=', U'-', U'·'},
@@ -28,7 +28,7 @@ const Glyphs& ascii_glyphs() {
       U'o', U',',
       {U'>', U'\\', U'v', U'/', U'<', U'\\', U'^', U'/'},
       {U'M', U'M', U'M', U'M', U'M', U'M', U'M', U'M'},
-      U'@', U'.',
+      U'@', U'`',  // the track: a glyph no scale uses
       {U'.', U':', U'+', U'*', U'#'},
       {U'.', U':', U'+', U'*', U'#', U'~'},
       {U'#', U'X', U'*', U'+', U'=', U'-', U'.'},

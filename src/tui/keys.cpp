@@ -9,7 +9,7 @@ namespace {
 using A = Action;
 namespace k = keys;
 // Keys that do one thing in two directions share a help line.
-constexpr std::string_view kRainHelp = "rain intensity up / down (0 0.25 0.5 1 2 4 8, then x2)";
+constexpr std::string_view kRainHelp = "rain intensity up / down (0 .. 8 in steps, then x2)";
 constexpr std::string_view kSlopeHelp = "slope angle +1 / -1 deg";
 constexpr std::string_view kScrollHelp = "log: back / forward a page, oldest / newest (live)";
 constexpr std::array kTable{

@@ -212,21 +212,27 @@ void draw_legend(CellBuffer& buf, const Rect& box, const std::vector<LegendEntry
     }
     return;
   }
-  // Short of rows: the headings go, the glyphs run down two columns in their brief form, so
-  // no class of the scale is lost.
+  // Short of rows: the headings go and the glyphs run down two columns (three or more when
+  // even two do not hold them all) in their brief form, so no class of the scale is lost. A
+  // range "a .. b" too wide for its column shows as "a..": its lower bound, as on a colour bar.
   std::vector<const LegendEntry*> symbols;
   for (const auto& e : entries)
     if (e.glyph != U' ') symbols.push_back(&e);
-  const int per_column = std::max(1, (static_cast<int>(symbols.size()) + 1) / 2);
-  const int column_w = in.w / 2;
-  for (int k = 0; k < static_cast<int>(symbols.size()); ++k) {
+  const int count = static_cast<int>(symbols.size());
+  const int columns = std::max(2, (count + in.h - 1) / in.h);
+  const int per_column = std::max(1, (count + columns - 1) / columns);
+  const int column_w = in.w / columns;
+  for (int k = 0; k < count; ++k) {
     const int col = k / per_column, row = k % per_column;
     if (row >= in.h) continue;
     const LegendEntry& e = *symbols[static_cast<std::size_t>(k)];
     const int x = in.x + col * column_w;
+    std::string text(e.brief.empty() ? e.text : e.brief);
+    const auto range = text.find(" .. ");
+    if (static_cast<int>(decode_utf8(text).size()) > column_w - 2 && range != std::string::npos)
+      text = text.substr(0, range) + "..";
     buf.put(x, in.y + row, e.glyph, e.style);
-    buf.text(x + 2, in.y + row, e.brief.empty() ? e.text : e.brief, {Role::kDefault, kNone},
-             column_w - 3, !g.unicode);
+    buf.text(x + 2, in.y + row, text, {Role::kDefault, kNone}, column_w - 2, !g.unicode);
   }
 }
 
@@ -435,9 +441,15 @@ void draw_footer(CellBuffer& buf, const Rect& r, const UiState& ui, const Glyphs
     buf.put(cx, r.y, under, {Role::kDefault, kReverse});
     return;
   }
-  const std::string hints =
-      " q quit  ? help  space pause  . step  +/- speed  r rain  v view  hjkl pan  z/Z zoom  f follow  e export  R reload  : lua";
-  buf.text(r.x, r.y, hints, kLabelStyle, r.w, !g.unicode);
+  // In the order a lesson needs them; those that do not fit whole are left to `?`.
+  static constexpr std::string_view kHints[] = {
+      "q quit", "? help",  "space pause", "r rain",    "I/i rain I", "A/a slope", "v view",
+      "e export", "+/- speed", ". step", ": lua", "L log",    "f follow",  "z/Z zoom",
+      "hjkl pan", "R reload"};
+  std::string hints;
+  for (const std::string_view hint : kHints)
+    if (static_cast<int>(hints.size() + 2 + hint.size()) <= r.w) (hints += "  ") += hint;
+  buf.text(r.x, r.y, hints.substr(1), kLabelStyle, r.w, !g.unicode);
 }
 
 std::string follow_line(const Snapshot& s, int i) {

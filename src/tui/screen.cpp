@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "tui/keys.hpp"
 #include "tui/map.hpp"
@@ -33,43 +34,97 @@ void draw_too_small(CellBuffer& buf, const Glyphs& g) {
   }
 }
 
-void draw_help(CellBuffer& buf, const Glyphs& g) {
-  const auto lines = help_lines();
-  std::size_t key_w = 0, desc_w = 0;
-  for (const auto& l : lines) {
-    key_w = std::max(key_w, l.keys.size());
-    desc_w = std::max(desc_w, l.description.size());
+namespace {
+
+// One row of the help: keys and what they do (a continuation row has no keys), a heading, a
+// plain line or a gap.
+struct HelpRow {
+  std::string keys;
+  std::string text;
+  enum class Kind { kKeys, kHeading, kPlain } kind = Kind::kPlain;
+};
+
+std::size_t key_column_width() {
+  std::size_t w = kViewNameWidth;
+  for (const auto& l : help_lines()) w = std::max(w, l.keys.size());
+  return w;
+}
+
+// Splits text at spaces into pieces of at most width characters (ASCII text: bytes).
+std::vector<std::string> wrap(const std::string& text, std::size_t width) {
+  std::vector<std::string> pieces;
+  std::string rest = text;
+  while (rest.size() > width && width > 8) {
+    std::size_t cut = rest.rfind(' ', width);
+    if (cut == std::string::npos || cut < width / 2) cut = width;
+    pieces.push_back(rest.substr(0, cut));
+    rest = rest.substr(std::min(rest.size(), cut + (rest[cut] == ' ' ? 1 : 0)));
   }
-  const std::string mouse = "mouse click on the map: follow that particle";
-  std::size_t view_w = 0;
-  for (const auto& v : kViews) view_w = std::max(view_w, kViewNameWidth + 1 + v.caption.size());
-  const int inner_w = static_cast<int>(std::max({key_w + 2 + desc_w, mouse.size(), view_w})) + 1;
-  const int rows = static_cast<int>(lines.size()) + 2 + 2 + kViewCount;
-  const int box_w = std::min(buf.width(), inner_w + 4);
-  const int box_h = std::min(buf.height(), rows + 2);
+  pieces.push_back(rest);
+  return pieces;
+}
+
+// The help's rows for a screen this wide: descriptions that do not fit wrap onto more rows.
+std::vector<HelpRow> help_rows(int screen_width) {
+  const std::size_t key_w = key_column_width();
+  // box: border + space on the left, keys, two spaces, text, border on the right.
+  const std::size_t text_w =
+      static_cast<std::size_t>(std::max(10, screen_width - 4 - static_cast<int>(key_w) - 2));
+  std::vector<HelpRow> rows;
+  const auto add = [&](const std::string& keys, const std::string& text) {
+    const auto pieces = wrap(text, text_w);
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      rows.push_back({k == 0 ? keys : "", pieces[k], HelpRow::Kind::kKeys});
+  };
+  for (const auto& l : help_lines()) add(l.keys, l.description);
+  rows.push_back({});
+  rows.push_back({"", "mouse click on the map: follow that particle", HelpRow::Kind::kPlain});
+  rows.push_back({});
+  rows.push_back({"", "views (v / V cycle):", HelpRow::Kind::kHeading});
+  for (const auto& v : kViews) add(std::string(v.name), std::string(v.caption));
+  return rows;
+}
+
+}  // namespace
+
+int help_row_count(int screen_width) { return static_cast<int>(help_rows(screen_width).size()); }
+
+int help_visible_rows(int screen_width, int screen_height) {
+  return std::max(1, std::min(screen_height, help_row_count(screen_width) + 2) - 2);
+}
+
+void draw_help(CellBuffer& buf, const Glyphs& g, int scroll) {
+  const auto rows = help_rows(buf.width());
+  const std::size_t key_w = key_column_width();
+  std::size_t inner = 0;
+  for (const auto& r : rows)
+    inner = std::max(inner, r.kind == HelpRow::Kind::kKeys ? key_w + 2 + r.text.size() : r.text.size());
+  const int total = static_cast<int>(rows.size());
+  const int box_w = std::min(buf.width(), static_cast<int>(inner) + 4);
+  const int box_h = std::min(buf.height(), total + 2);
+  const int visible = box_h - 2;
+  const int first = std::clamp(scroll, 0, std::max(0, total - visible));
   const Rect box{std::max(0, (buf.width() - box_w) / 2), std::max(0, (buf.height() - box_h) / 2), box_w, box_h};
   buf.fill(box, U' ', {Role::kOverlay, kNone});
-  draw_box(buf, box, "keys  (Esc closes)", g);
+  // A help taller than the screen scrolls, and its border says there is more.
+  std::string title = "keys  (Esc closes)";
+  if (visible < total)
+    title = "help " + std::to_string(first + 1) + "-" + std::to_string(first + visible) + " of " +
+            std::to_string(total) + "  (PgDn/PgUp, j/k scroll; Esc closes)";
+  draw_box(buf, box, title, g);
   const Rect in = box.inner();
-  int y = in.y;
-  for (const auto& l : lines) {
-    if (y >= in.y + in.h) break;
-    buf.text(in.x + 1, y, l.keys, {Role::kTitle, kBold}, static_cast<int>(key_w), !g.unicode);
-    buf.text(in.x + 1 + static_cast<int>(key_w) + 2, y, l.description, {Role::kOverlay, kNone},
+  for (int k = 0; k < visible && first + k < total; ++k) {
+    const HelpRow& r = rows[static_cast<std::size_t>(first + k)];
+    const int y = in.y + k;
+    if (r.kind != HelpRow::Kind::kKeys) {
+      const Style style = r.kind == HelpRow::Kind::kHeading ? Style{Role::kTitle, kBold}
+                                                              : Style{Role::kOverlay, kNone};
+      buf.text(in.x + 1, y, r.text, style, in.w - 1, !g.unicode);
+      continue;
+    }
+    buf.text(in.x + 1, y, r.keys, {Role::kTitle, kBold}, static_cast<int>(key_w), !g.unicode);
+    buf.text(in.x + 1 + static_cast<int>(key_w) + 2, y, r.text, {Role::kOverlay, kNone},
              in.w - static_cast<int>(key_w) - 3, !g.unicode);
-    ++y;
-  }
-  if (++y < in.y + in.h) buf.text(in.x + 1, y, mouse, {Role::kOverlay, kNone}, in.w - 1, !g.unicode);
-  // The views with their captions, as the map's bottom border shows them.
-  if (++y < in.y + in.h)
-    buf.text(in.x + 1, y++, "views (v / V cycle):", {Role::kTitle, kBold}, in.w - 1, !g.unicode);
-  for (const auto& v : kViews) {
-    if (y >= in.y + in.h) break;
-    buf.text(in.x + 1, y, v.name, {Role::kTitle, kBold}, static_cast<int>(kViewNameWidth),
-             !g.unicode);
-    buf.text(in.x + 1 + static_cast<int>(kViewNameWidth) + 1, y, v.caption,
-             {Role::kOverlay, kNone}, in.w - static_cast<int>(kViewNameWidth) - 2, !g.unicode);
-    ++y;
   }
 }
 
@@ -122,7 +177,7 @@ Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, Histor
   draw_log(buf, layout.log, s.run.log, g, s.run.log_older, s.run.log_newer);
   draw_footer(buf, layout.footer, ui, g);
   if (ui.log_expanded) draw_log_overlay(buf, layout, s.run, g);
-  if (ui.help) draw_help(buf, g);
+  if (ui.help) draw_help(buf, g, ui.help_scroll);
   return layout;
 }
 

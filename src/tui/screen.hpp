@@ -29,7 +29,11 @@ std::string map_caption(View view, int box_width);
 // Centred "terminal too small: W x H, need ..." notice; it still says how to quit.
 void draw_too_small(CellBuffer& buf, const Glyphs& glyphs);
 
-// The help overlay, generated from the key table, centred over what is already drawn.
-void draw_help(CellBuffer& buf, const Glyphs& glyphs);
+// The help overlay, generated from the key table and the view table, centred over what is
+// already drawn; a help taller than the screen shows rows from `scroll` on (clamped).
+void draw_help(CellBuffer& buf, const Glyphs& glyphs, int scroll = 0);
+// Rows the help has on a screen this wide (long lines wrap), and how many of them it shows.
+int help_row_count(int screen_width);
+int help_visible_rows(int screen_width, int screen_height);
 
 }  // namespace rainslide::tui

@@ -7,6 +7,7 @@
 
 #include "tui/map.hpp"
 #include "tui/panels.hpp"
+#include "tui/screen.hpp"
 
 namespace rainslide::tui {
 
@@ -164,13 +165,23 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
   const auto action = action_for(event.key);
   if (!action) return {};
   if (ui.help && *action != Action::kQuit && *action != Action::kHelp) {
-    // While help is open, Esc (or any key but q) closes it.
-    ui.help = false;
-    return {};
+    // While help is open, the scroll keys move it and any other key but q closes it.
+    const int page = help_visible_rows(layout.width, layout.height);
+    const int last = std::max(0, help_row_count(layout.width) - page);
+    switch (*action) {
+      case Action::kPanDown: ui.help_scroll = std::min(ui.help_scroll + 1, last); return {};
+      case Action::kPanUp: ui.help_scroll = std::max(ui.help_scroll - 1, 0); return {};
+      case Action::kLogNewer: ui.help_scroll = std::min(ui.help_scroll + page, last); return {};
+      case Action::kLogOlder: ui.help_scroll = std::max(ui.help_scroll - page, 0); return {};
+      default: ui.help = false; return {};
+    }
   }
   switch (*action) {
     case Action::kQuit: return {Request::kQuit, ""};
-    case Action::kHelp: ui.help = !ui.help; return {};
+    case Action::kHelp:
+      ui.help = !ui.help;
+      ui.help_scroll = 0;
+      return {};
     case Action::kCloseOverlay:
       ui.help = false;
       ui.log_expanded = false;

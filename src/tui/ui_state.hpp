@@ -54,6 +54,7 @@ struct UiState {
   bool paused = false;
   int speed_index = kDefaultSpeedIndex;
   bool help = false;
+  int help_scroll = 0;         // help rows scrolled past (a help taller than the screen)
   CommandLine command;
   std::size_t log_scroll = 0;  // log lines hidden below the pane (0: live, the newest shown)
   bool log_expanded = false;   // the big log over the map (L)

@@ -2,11 +2,16 @@
 #include <catch2/catch.hpp>
 
 #include <set>
+#include <sstream>
 
 #include "tui/cell_buffer.hpp"
 #include "tui/glyphs.hpp"
 #include "tui/keys.hpp"
+#include "tui/layout.hpp"
 #include "tui/screen.hpp"
+#include "tui/snapshot.hpp"
+#include "tui/ui_state.hpp"
+#include "tui/views.hpp"
 
 using namespace rainslide::tui;
 
@@ -88,4 +93,70 @@ TEST_CASE("the help overlay shows every line of the table", "[keys]") {
     CHECK(b.contains(l.description));
   }
   CHECK(b.contains("Esc closes"));
+}
+
+TEST_CASE("a help taller than the screen scrolls, and every line is reachable", "[keys]") {
+  const int width = 80, height = 24;
+  const int page = help_visible_rows(width, height);
+  const int total = help_row_count(width);
+  REQUIRE(page < total);  // 80 x 24 cannot show it all at once
+  std::vector<std::string> wanted;
+  for (const auto& l : help_lines()) wanted.push_back(l.description);
+  for (const auto& v : kViews) wanted.emplace_back(v.caption);
+  std::vector<bool> seen(wanted.size(), false);
+  // Each line must be found whole: a wrapped one across its rows, so join the screens' rows.
+  std::string text;
+  for (int scroll = 0; scroll < total; scroll += page) {
+    CellBuffer b(width, height);
+    draw_help(b, unicode_glyphs(), scroll);
+    CHECK(b.contains("of " + std::to_string(total)));
+    for (int y = 1; y + 1 < height; ++y) {
+      std::string row = b.row_text(y);
+      // The text between the key column and the right border, with its padding trimmed.
+      const auto bar = row.rfind("\u2502");
+      if (bar != std::string::npos) row = row.substr(0, bar);
+      text += row.substr(0, row.find_last_not_of(' ') + 1) + "\n";
+    }
+  }
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    // Words in order, each row's continuation after the key column's spaces.
+    // (within a few rows of where the line starts, so unrelated rows cannot complete it).
+    std::istringstream words(wanted[k]);
+    std::string first;
+    words >> first;
+    for (std::size_t start = text.find(first); start != std::string::npos && !seen[k];
+         start = text.find(first, start + 1)) {
+      std::size_t at = start + first.size();
+      bool ok = true;
+      std::istringstream rest(wanted[k].substr(wanted[k].find(first) + first.size()));
+      for (std::string word; ok && rest >> word;) {
+        at = text.find(word, at);
+        ok = at != std::string::npos && at - start < 2 * wanted[k].size() + 4 * 80;
+        if (ok) at += word.size();
+      }
+      seen[k] = ok;
+    }
+  }
+  for (std::size_t k = 0; k < wanted.size(); ++k) {
+    INFO(wanted[k]);
+    CHECK(seen[k]);
+  }
+}
+
+TEST_CASE("while help is open, j / PgDn scroll it and other keys close it", "[keys]") {
+  UiState ui;
+  Snapshot s;
+  const Layout layout = compute_layout(80, 24);
+  handle_input(ui, {'?'}, s, layout);
+  REQUIRE(ui.help);
+  handle_input(ui, {'j'}, s, layout);
+  CHECK(ui.help_scroll == 1);
+  handle_input(ui, {keys::kPageDown}, s, layout);
+  const int page = help_visible_rows(80, 24), last = help_row_count(80) - page;
+  CHECK(ui.help_scroll == std::min(1 + page, last));
+  for (int k = 0; k < 100; ++k) handle_input(ui, {keys::kPageDown}, s, layout);
+  CHECK(ui.help_scroll == last);  // stops at the last page
+  CHECK(ui.help);
+  handle_input(ui, {'v'}, s, layout);
+  CHECK_FALSE(ui.help);
 }

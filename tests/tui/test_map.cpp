@@ -270,8 +270,8 @@ TEST_CASE("the followed particle and its track are drawn on top", "[map]") {
   CellBuffer b(70, 20);
   draw_map(b, t, s, View::kState, {}, MapOverlay{1, &track}, ascii_glyphs());
   CHECK(b.at(t.col(60), t.row(20)).glyph == U'@');
-  CHECK(b.at(t.col(30), t.row(20)).glyph == U'.');
-  CHECK(b.at(t.col(45), t.row(20)).glyph == U'.');
+  CHECK(b.at(t.col(30), t.row(20)).glyph == ascii_glyphs().track);
+  CHECK(b.at(t.col(45), t.row(20)).glyph == ascii_glyphs().track);
   CHECK(b.at(t.col(10), t.row(10)).glyph == U',');  // a lone resting particle: sparse
 }
 

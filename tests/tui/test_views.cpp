@@ -397,3 +397,16 @@ TEST_CASE("a field value gets the glyph its legend bin shows", "[views]") {
     }
   }
 }
+
+TEST_CASE("the track of a followed particle has a glyph no view's classes use", "[views]") {
+  for (const Glyphs* g : {&unicode_glyphs(), &ascii_glyphs()}) {
+    std::set<char32_t> classes{g->resting, g->resting_sparse, g->follow, g->flat, g->toe};
+    classes.insert(g->moving_slow.begin(), g->moving_slow.end());
+    classes.insert(g->moving_fast.begin(), g->moving_fast.end());
+    classes.insert(g->ramp.begin(), g->ramp.end());
+    classes.insert(g->levels.begin(), g->levels.end());
+    classes.insert(g->safety.begin(), g->safety.end());
+    INFO(static_cast<std::uint32_t>(g->track) << (g->unicode ? " (unicode)" : " (ascii)"));
+    CHECK(classes.count(g->track) == 0);
+  }
+}
