@@ -10,7 +10,8 @@
 # and both factor-of-safety views name their fixed bins, and the water legend does not change
 # while the run steps); `e` exports: every plot's .dat and .gp and, with gnuplot, a real PNG,
 # all newer than the key press; shrinking to 30 x 8 shows the
-# size notice; 80 x 24 keeps the most important status lines; growing back restores the view;
+# size notice; 80 x 24 keeps the most important status lines and its help scrolls to the views;
+# the untouched lattice draws without gaps; growing back restores the view;
 # `q` exits with status 0 and the terminal is restored (alternate screen off, cursor visible).
 # Then once more in the C locale with NO_COLOR: only ASCII on screen in every view, no colour
 # code (the terminal's own foreground and background stay), and SIGTERM
@@ -121,6 +122,16 @@ screen | grep -q 'legend: at rest / moving' || fail "no legend"
 screen | grep -q 'at rest (held by friction)' || fail "legend has no entries"
 pass "map, status (with units), chart and legend present"
 
+# 2b. The untouched lattice draws as a uniform block (no false cracks from resampling): in
+# every map row with particles they run without a gap, and every such row spans the same width.
+lattice_rows() { screen | sed -n 's/^│\([^│]*\)│.*/\1/p' | grep '●' | sed -E 's/^[^●]*//; s/[^●]*$//'; }
+[[ -n $(lattice_rows) ]] || fail "no lattice rows on the map"
+gaps=$(lattice_rows | grep -v -E '^(●)+$' || true)
+[[ -z $gaps ]] || fail "the untouched lattice has gaps on the map: $gaps"
+[[ $(lattice_rows | awk '{ print length($0) }' | sort -u | wc -l) -eq 1 ]] ||
+  fail "the untouched lattice's rows differ in width"
+pass "the untouched lattice draws as a uniform block ($(lattice_rows | wc -l) rows)"
+
 # 3. Single step: exactly one step, exactly dt on the dynamics clock.
 sleep 0.3
 step0=$(value step)
@@ -230,6 +241,16 @@ for label in 'rain clock' 'rain I' 'inf-slope FS' 'water' 'slope'; do
 done
 screen | grep -q 'legend: ' || fail "80 x 24: no legend"
 pass "80 x 24 keeps the main status lines and the legend"
+# A help taller than 80 x 24 scrolls: its border says which rows, PgDn reaches the views.
+tm send-keys -t "$T" '?'
+wait_for 'help 1-[0-9]+ of [0-9]+' 3
+screen | grep -q 'infinite-slope FS' && fail "80 x 24: the help's first page should not reach the views"
+for ((i = 0; i < 3; i++)); do tm send-keys -t "$T" PageDown; done
+wait_for 'infinite-slope FS +FS of the ground alone' 3
+tm send-keys -t "$T" Escape
+sleep 0.3
+screen | grep -Eq 'help [0-9]+-[0-9]+ of' && fail "Esc did not close the help"
+pass "80 x 24: the help scrolls (PgDn) to the views and their captions; Esc closes it"
 tm resize-window -t "$T" -x 100 -y 30
 wait_for 'slope: at rest / moving' 5
 wait_for 'legend: ' 5
