@@ -10,6 +10,11 @@ function(rainslide_layer_tests layer)
   target_compile_definitions(test_${layer} PRIVATE
     RAINSLIDE_SOURCE_DIR="${RAINSLIDE_SOURCE_DIR}"
     RAINSLIDE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  if(RAINSLIDE_SANITIZE)
+    # Tests that run full-size slopes to long horizons cut them short under the sanitizers
+    # (each says how); the Release build asserts their outcomes.
+    target_compile_definitions(test_${layer} PRIVATE RAINSLIDE_SANITIZE_BUILD=1)
+  endif()
   catch_discover_tests(test_${layer} TEST_PREFIX "${layer}: " WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 endfunction()
 

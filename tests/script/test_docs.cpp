@@ -8,8 +8,9 @@
 //   -- (the test expects no avalanche)          none
 //   -- (the test expects a pause)               the script paused the run
 //   -- (the test expects "TEXT")                a message of the run contains TEXT
-#include <fstream>
 #include <algorithm>
+#include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -110,6 +111,15 @@ void check_outcome(const Run& run, const Markers& m) {
   }
 }
 
+// Under the sanitizers a full-size slope runs some 30 times slower: an example that runs
+// beyond this rain time is loaded, attached and run for 200 steps there (its memory and
+// undefined-behaviour checks), and its promised outcome is asserted by the Release build.
+#ifdef RAINSLIDE_SANITIZE_BUILD
+constexpr double kLongestHorizon = 300;
+#else
+constexpr double kLongestHorizon = std::numeric_limits<double>::infinity();
+#endif
+
 // Runs every example of one document; returns how many there were.
 std::size_t run_examples(const std::string& doc) {
   const auto examples = lua_examples(std::string(RAINSLIDE_SOURCE_DIR) + "/" + doc);
@@ -125,6 +135,12 @@ std::size_t run_examples(const std::string& doc) {
             std::string(RAINSLIDE_SOURCE_DIR) + "/scenarios/" + *m.typed_into + ".lua",
             test_options());
         Run run(std::move(scenario));
+        if (*m.until > kLongestHorizon) {
+          run.steps(200);
+          for (const auto& line : m.typed) run.line(line);
+          run.steps(200);
+          continue;
+        }
         run.until(m.typed_at);
         for (const auto& line : m.typed) run.line(line);
         run.until(*m.until);
@@ -141,6 +157,10 @@ std::size_t run_examples(const std::string& doc) {
         run.steps(200);
         CHECK(run.sim->observables().step > 0);
         check_outcome(run, m);
+      } else if (*m.until > kLongestHorizon) {
+        Run run(std::move(scenario), params);
+        run.steps(200);
+        CHECK(run.sim->observables().step == 200);
       } else {
         Run run(std::move(scenario), params);
         run.until(*m.until);
