@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <exception>
 #include <optional>
 #include <system_error>
@@ -40,6 +41,14 @@ constexpr std::size_t kLogWindow = 200;  // lines handed to a frame (more than a
 // Rain intensities the i / I keys step through; above the last one I doubles.
 constexpr double kRainLadder[] = {0, 0.25, 0.5, 1, 2, 4, 8};
 constexpr double kSlopeStep = 1;  // [deg] per a / A
+
+// The rewind ring: a snapshot every kRingInterval on the dynamics clock and at every event's
+// start, the last kRingSize of them, fewer when they would hold more than kRingBytes
+// (docs/performance.md gives the figures).
+constexpr double kRingInterval = 25;  // [time]
+constexpr std::size_t kRingSize = 32;
+constexpr std::size_t kRingBytes = std::size_t{512} << 20;
+constexpr auto kQuietRewind = std::chrono::seconds(1);  // a shorter replay shows no progress
 
 // "paused" and "running" while the run is on, else its status ("script error" ...).
 std::string state_text(RunStatus status, bool paused) {
@@ -89,6 +98,8 @@ class LiveLoop {
         ++ui_.speed_index;
     }
     ui_.paused = options.start_paused;
+    runner.accept_restore_requests(true);
+    remember(runner.snapshot());  // the start: the oldest place '<' goes back to
     watched_mtime_ = mtime(options.scenario_file);
     note(tui::LogEntry::Kind::kInfo, "live view: ? for help, q to quit");
     take_pause();  // the scenario's start may have failed or asked for a pause
@@ -186,8 +197,14 @@ class LiveLoop {
   }
 
   void step_once() {
+    const std::size_t events_before = runner_->simulation().events().size();
     const bool more = runner_->step();
     const auto& o = runner_->simulation().observables();
+    if (runner_->status() == RunStatus::kRunning) {
+      const bool event_started = runner_->simulation().events().size() > events_before;
+      if (event_started) event_steps_.push_back(o.step);  // the step its first trigger came in
+      if (event_started || o.dynamics_time >= next_ring_time_) remember(runner_->snapshot());
+    }
     history_.push({.time = o.dynamics_time, .kinetic_energy = o.kinetic_energy, .moving = o.moving,
                    .rain_intensity = o.rain_intensity, .water = o.total_water});
     if (ui_.follow >= 0) {
@@ -196,6 +213,7 @@ class LiveLoop {
     }
     ++steps_in_window_;
     take_pause();
+    take_restore();
     if (!more || runner_->status() != RunStatus::kRunning) {
       if (runner_->status() == RunStatus::kCompleted) note(tui::LogEntry::Kind::kInfo, "run completed");
       ui_.paused = true;
@@ -268,6 +286,10 @@ class LiveLoop {
       case tui::Request::kExport: export_now(); break;
       case tui::Request::kReload: reload(); break;
       case tui::Request::kRedraw: terminal_.force_redraw(); break;
+      case tui::Request::kRewind: rewind(); break;
+      case tui::Request::kRewindEvent: rewind_to_event(); break;
+      case tui::Request::kBookmark: bookmark(); break;
+      case tui::Request::kListBookmarks: list_bookmarks(); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
         try {
@@ -277,6 +299,7 @@ class LiveLoop {
         }
         sync_log();
         take_pause();
+        take_restore();
         break;
       case tui::Request::kSpeedChanged:
       case tui::Request::kPauseChanged:
@@ -325,6 +348,122 @@ class LiveLoop {
          "slope angle " + setting(after) + " deg (was " + setting(before) + " deg)");
   }
 
+  // Keeps a snapshot in the ring, dropping the oldest beyond the ring's bounds.
+  void remember(RunSnapshot snapshot) {
+    next_ring_time_ = snapshot.dynamics_time + kRingInterval;
+    const std::size_t bytes = std::max<std::size_t>(snapshot.bytes(), 1);
+    const std::size_t keep = std::clamp<std::size_t>(kRingBytes / bytes, 2, kRingSize);
+    ring_.push_back(std::move(snapshot));
+    while (ring_.size() > keep) ring_.pop_front();
+  }
+
+  [[nodiscard]] std::int64_t current_step() const { return runner_->simulation().observables().step; }
+
+  // The newest ring snapshot at or before `step`, if any.
+  [[nodiscard]] const RunSnapshot* ring_at_or_before(std::int64_t step) const {
+    for (auto it = ring_.rbegin(); it != ring_.rend(); ++it)
+      if (it->step <= step) return &*it;
+    return nullptr;
+  }
+
+  void rewind() {
+    const std::int64_t now = current_step();
+    const RunSnapshot* target = now > 0 ? ring_at_or_before(now - 1) : nullptr;
+    if (!target) return note(tui::LogEntry::Kind::kInfo, "rewind: no earlier snapshot (the ring keeps the last " + std::to_string(kRingSize) + ")");
+    restore(*target, target->step, "rewound to");
+  }
+
+  // Just before the latest event that started before now: the ring snapshot before it, then
+  // on to the step before its first trigger.
+  void rewind_to_event() {
+    const std::int64_t now = current_step();
+    for (auto it = event_steps_.rbegin(); it != event_steps_.rend(); ++it) {
+      const std::int64_t before = *it - 1;
+      if (before >= now) continue;
+      const RunSnapshot* from = ring_at_or_before(before);
+      if (!from) break;
+      restore(*from, before, "back to just before the avalanche of step " + std::to_string(*it) + ":");
+      return;
+    }
+    note(tui::LogEntry::Kind::kInfo, "rewind: no avalanche started before now (in the ring's reach)");
+  }
+
+  void bookmark() {
+    if (!running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
+    std::string name;
+    for (int n = static_cast<int>(runner_->bookmarks().size()) + 1;; ++n) {
+      name = 'b';  // (not "b" + ...: GCC 12 warns falsely, -Wrestrict)
+      name += std::to_string(n);
+      if (!runner_->find_bookmark(name)) break;
+    }
+    runner_->bookmark(name);
+    note(tui::LogEntry::Kind::kInfo, "bookmark " + name + " at t = " +
+                                         tui::format_number(runner_->simulation().observables().rain_time) +
+                                         " (:restore(\"" + name + "\") goes back; B lists them)");
+  }
+
+  void list_bookmarks() {
+    if (runner_->bookmarks().empty())
+      return note(tui::LogEntry::Kind::kInfo, "no bookmarks yet: b sets one, or :snapshot(\"name\")");
+    for (const RunSnapshot& b : runner_->bookmarks())
+      note(tui::LogEntry::Kind::kInfo, "bookmark " + b.name + ": t = " + tui::format_number(b.rain_time) +
+                                           ", dynamics " + tui::format_number(b.dynamics_time) +
+                                           ", step " + std::to_string(b.step) + "  (:restore(\"" +
+                                           b.name + "\"))");
+  }
+
+  // A restore(name) the scenario or the ':' line asked for.
+  void take_restore() {
+    const std::optional<std::string> name = runner_->take_restore_request();
+    if (!name) return;
+    const RunSnapshot* bookmark = runner_->find_bookmark(*name);
+    if (!bookmark) return note(tui::LogEntry::Kind::kWarning, "restore: no bookmark " + *name);
+    const RunSnapshot copy = *bookmark;  // the runner holding it is about to be replaced
+    restore(copy, copy.step, "restored " + *name + ":");
+  }
+
+  // Replaces the run by one restored from `from` (replayed from the start, then stepped on to
+  // `step`), paused there; the old run's folder is flushed and kept.
+  void restore(const RunSnapshot& from, std::int64_t step, const std::string& what) {
+    const auto started = Clock::now();
+    auto last_frame = started;
+    const auto progress = [&](std::int64_t done, std::int64_t total) {
+      const auto now = Clock::now();
+      if (now - started < kQuietRewind || now - last_frame < kFrame || total <= 0) return;
+      last_frame = now;
+      rewinding_ = "rewinding " + std::to_string(done * 100 / total) + "%";
+      draw();
+    };
+    std::unique_ptr<Runner> fresh;
+    try {
+      fresh = runner_->restore(from, progress, step);
+    } catch (const std::exception& e) {
+      rewinding_.clear();
+      ui_.paused = true;
+      return note(tui::LogEntry::Kind::kError, std::string("rewind failed, the run goes on: ") + e.what());
+    }
+    rewinding_.clear();
+    finish();  // the old run's files are complete and stay where they are
+    owned_ = std::move(fresh);
+    runner_ = owned_.get();
+    runner_log_seen_ = runner_->log().end();  // the replay's lines are log.txt's only
+    finished_ = false;
+    const auto& o = runner_->simulation().observables();
+    // The future after the restored step is rewritten: forget what the view kept of it.
+    history_.truncate(o.dynamics_time);
+    while (!ring_.empty() && ring_.back().step > o.step) ring_.pop_back();
+    while (!event_steps_.empty() && event_steps_.back() > o.step) event_steps_.pop_back();
+    next_ring_time_ = ring_.empty() ? 0 : ring_.back().dynamics_time + kRingInterval;
+    if (ui_.follow >= 0) tui::set_follow(ui_, ui_.follow);  // same particle, a fresh track
+    ui_.paused = true;
+    debt_ = 0;
+    note(tui::LogEntry::Kind::kInfo, what + " t = " + tui::format_number(o.rain_time) + " (step " +
+                                         std::to_string(o.step) + "), paused; space plays on" +
+                                         (runner_->options().out_dir.empty()
+                                              ? std::string()
+                                              : ", files in " + runner_->options().out_dir.string()));
+  }
+
   void export_now() {
     try {
       note(tui::LogEntry::Kind::kInfo,
@@ -358,6 +497,10 @@ class LiveLoop {
       finished_ = false;
       history_.clear();
       tui::set_follow(ui_, -1);
+      ring_.clear();
+      event_steps_.clear();
+      runner_->accept_restore_requests(true);
+      remember(runner_->snapshot());
       debt_ = 0;
       note(tui::LogEntry::Kind::kInfo, "reloaded " + runner_->scenario_name() + ", restarted at t = 0");
       take_pause();  // its start may have failed
@@ -375,7 +518,8 @@ class LiveLoop {
     info.seed = runner_->seed();
     info.until = runner_->until();
     info.paused = ui_.paused;
-    info.state = finished_ && runner_->status() == RunStatus::kRunning
+    info.state = !rewinding_.empty() ? rewinding_
+                 : finished_ && runner_->status() == RunStatus::kRunning
                      ? "stopped"
                      : state_text(runner_->status(), ui_.paused);
     info.speed = ui_.speed();
@@ -422,6 +566,10 @@ class LiveLoop {
   double debt_ = 0;               // [sim time] owed to the requested speed
   bool finished_ = false;         // runner_->finish() was called
   double rain_before_off_ = 0;
+  std::deque<RunSnapshot> ring_;       // the automatic snapshots, oldest first
+  double next_ring_time_ = 0;          // [time] dynamics clock of the next ring snapshot
+  std::vector<std::int64_t> event_steps_;  // the step in which each event seen so far started
+  std::string rewinding_;              // the header's state while a rewind replays
   std::optional<std::filesystem::file_time_type> watched_mtime_;
   Clock::time_point rate_start_ = Clock::now();
   long steps_in_window_ = 0;

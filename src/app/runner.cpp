@@ -1,6 +1,7 @@
 // The runner loop shared by the live view and the headless mode.
 #include "app/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <sstream>
@@ -89,7 +90,10 @@ void Runner::check(const RunOptions& options) {
   load_scenario(options, params);
 }
 
-Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now_ns()) {
+Runner::Runner(RunOptions options) : Runner(std::move(options), false) {}
+
+Runner::Runner(RunOptions options, bool replaying)
+    : options_(std::move(options)), start_ns_(now_ns()), replaying_(replaying) {
   engine::Params params;
   scenario_ = load_scenario(options_, params);
   scenario_name_ = scenario_->name();
@@ -120,6 +124,11 @@ Runner::~Runner() {
 }
 
 void Runner::log(LogLine::Kind kind, std::string text) {
+  // A replay repeats what the screen showed before: log.txt keeps it, the view does not.
+  if (replaying_ && kind != LogLine::Kind::kDetail) {
+    kind = LogLine::Kind::kDetail;
+    text = "(replay) " + text;
+  }
   LogLine line{kind, simulation_ ? simulation_->observables().rain_time : 0, std::move(text)};
   if (log_file_.is_open()) {
     write_log_line(log_file_, line);
@@ -200,7 +209,23 @@ void Runner::handle(const script::StepRequests& requests) {
     script_error(failure.error);
   }
   for (; said < requests.messages.size(); ++said) log(LogLine::Kind::kScript, requests.messages[said]);
+  if (replaying_) {  // it all happened before the rewind; only stop() changes the run
+    if (requests.stop) finish(RunStatus::kCompleted);
+    return;
+  }
   if (requests.pause && pause_request_ == PauseRequest::kNone) pause_request_ = PauseRequest::kScript;
+  for (const auto& name : requests.snapshots) {
+    bookmark(name);
+    log(LogLine::Kind::kInfo, "bookmark " + name + " at t = " +
+                                  tui::format_number(simulation_->observables().rain_time));
+  }
+  if (requests.restore) {
+    if (accept_restore_)
+      restore_request_ = requests.restore;
+    else
+      log(LogLine::Kind::kWarning, "restore(\"" + *requests.restore +
+                                       "\"): only the live view rewinds; the run goes on");
+  }
   for (const auto& request : requests.exports) {
     if (request.kind == "plots") {
       log(LogLine::Kind::kInfo, export_now());
@@ -244,6 +269,7 @@ bool Runner::step() {
 }
 
 void Runner::apply(const engine::Command& command) {
+  journal_.push_back({simulation_->observables().step, command});
   try {
     simulation_->apply(command);
   } catch (const std::invalid_argument& error) {
@@ -252,6 +278,7 @@ void Runner::apply(const engine::Command& command) {
 }
 
 void Runner::run_lua(const std::string& code) {
+  journal_.push_back({simulation_->observables().step, LuaLine{code}});
   try {
     handle(scenario_->run_line(*simulation_, code));
   } catch (const script::ScriptError& error) {
@@ -322,6 +349,81 @@ void Runner::finish(RunStatus status) {
   } catch (const std::exception& error) {
     log(LogLine::Kind::kError, error.what());
   }
+}
+
+RunSnapshot Runner::snapshot(std::string name) const {
+  const auto& o = simulation_->observables();
+  return {std::move(name), o.step, o.rain_time, o.dynamics_time, journal_,
+          std::make_shared<const engine::Simulation>(*simulation_)};
+}
+
+std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progress& progress,
+                                        std::int64_t target_step) const {
+  RunOptions options = options_;
+  if (!options.out_dir.empty()) options.out_dir = next_free_folder(options.out_dir);
+  std::unique_ptr<Runner> fresh(new Runner(std::move(options), true));
+  const std::int64_t target = std::max(target_step, snapshot.step);
+  constexpr std::int64_t kChunk = 200;  // steps between progress calls
+  const auto step_to = [&](std::int64_t step) {
+    for (;;) {
+      const std::int64_t done = fresh->simulation().observables().step;
+      if (done >= step) return;
+      if (progress && done % kChunk == 0) progress(done, target);
+      if (!fresh->step())
+        throw std::runtime_error("restore: the replayed run ended (" +
+                                 std::string(status_name(fresh->status())) + ") at step " +
+                                 std::to_string(fresh->simulation().observables().step) +
+                                 ", before step " + std::to_string(step));
+    }
+  };
+  for (const JournalEntry& entry : snapshot.journal) {
+    step_to(entry.step);
+    if (const auto* line = std::get_if<LuaLine>(&entry.what)) fresh->run_lua(line->code);
+    else fresh->apply(std::get<engine::Command>(entry.what));
+  }
+  step_to(snapshot.step);
+  if (snapshot.simulation) {
+    const std::string difference = first_difference(fresh->simulation(), *snapshot.simulation);
+    if (!difference.empty())
+      throw std::logic_error("internal error: the replay to step " + std::to_string(snapshot.step) +
+                             " differs from the snapshot in " + difference +
+                             " (state outside the journal changed the run; please report it)");
+  }
+  step_to(target);
+  if (progress) progress(target, target);
+  fresh->replaying_ = false;
+  fresh->pause_request_ = PauseRequest::kNone;
+  fresh->restore_request_.reset();
+  fresh->bookmarks_ = bookmarks_;
+  fresh->accept_restore_ = accept_restore_;
+  fresh->publish_bookmarks();
+  return fresh;
+}
+
+void Runner::bookmark(std::string name) {
+  RunSnapshot taken = snapshot(name);
+  const auto same = [&](const RunSnapshot& s) { return s.name == name; };
+  bookmarks_.erase(std::remove_if(bookmarks_.begin(), bookmarks_.end(), same), bookmarks_.end());
+  bookmarks_.push_back(std::move(taken));
+  publish_bookmarks();
+}
+
+const RunSnapshot* Runner::find_bookmark(const std::string& name) const {
+  for (const RunSnapshot& s : bookmarks_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+std::optional<std::string> Runner::take_restore_request() {
+  std::optional<std::string> request = std::move(restore_request_);
+  restore_request_.reset();
+  return request;
+}
+
+void Runner::publish_bookmarks() {
+  std::vector<script::BookmarkInfo> list;
+  for (const RunSnapshot& s : bookmarks_) list.push_back({s.name, s.step, s.rain_time, s.dynamics_time});
+  scenario_->set_bookmarks(std::move(list));
 }
 
 }  // namespace rainslide::app

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/snapshot.hpp"
 #include "engine/simulation.hpp"
 #include "tui/log.hpp"
 
@@ -109,7 +110,40 @@ class Runner {
   [[nodiscard]] const std::string& scenario_name() const { return scenario_name_; }
   [[nodiscard]] std::uint64_t seed() const { return simulation_->params().seed; }
 
+  // Snapshots and rewind (docs/architecture.md, "Snapshots and rewind"). Lua cannot be copied,
+  // so a restore replays: a fresh run from the same options replays the journal (every apply()
+  // and run_lua(), at the step each took effect before) and steps to the snapshot's step.
+  //
+  // The engine now (copied) and the journal so far. Changes nothing of the run.
+  [[nodiscard]] RunSnapshot snapshot(std::string name = "") const;
+  // progress(done, total) is called between chunks of replayed steps (the view's progress line).
+  using Progress = std::function<void(std::int64_t done, std::int64_t total)>;
+  // A fresh run that writes to next_free_folder(out_dir) (none when this run writes none),
+  // replays snapshot.journal and steps to snapshot.step, then checks its engine against the
+  // snapshot's copy bit for bit; then steps on silently to target_step if that is later (e.g.
+  // just before an event started). Its journal is the snapshot's: what came after is dropped.
+  // Bookmarks carry over (each holds its own journal, so any of them can be restored later).
+  // During the replay the scenario's log lines go to log.txt only (as details) and its pause,
+  // export, snapshot and restore requests are dropped. Throws std::logic_error naming what
+  // differs when the replayed engine is not the snapshot's (an internal error: something
+  // changed the run outside the journal), std::runtime_error when the replayed run ended first,
+  // and what the constructor throws.
+  [[nodiscard]] std::unique_ptr<Runner> restore(const RunSnapshot& snapshot,
+                                                const Progress& progress = {},
+                                                std::int64_t target_step = -1) const;
+  [[nodiscard]] const Journal& journal() const { return journal_; }
+  // Named snapshots ('b' in the view, snapshot(name) in Lua); a name taken again is replaced.
+  void bookmark(std::string name);
+  [[nodiscard]] const std::vector<RunSnapshot>& bookmarks() const { return bookmarks_; }
+  [[nodiscard]] const RunSnapshot* find_bookmark(const std::string& name) const;
+  // The live view performs the scenario's restore(name) requests (take_restore_request());
+  // without accepting them (headless) a request is refused with a warning and the run goes on.
+  void accept_restore_requests(bool accept) { accept_restore_ = accept; }
+  [[nodiscard]] std::optional<std::string> take_restore_request();
+
  private:
+  Runner(RunOptions options, bool replaying);
+  void publish_bookmarks();
   void handle(const script::StepRequests& requests);
   void script_error(const script::ScriptError& error);  // pauses or ends the run
   void log_script_error(const script::ScriptError& error);
@@ -138,6 +172,11 @@ class Runner {
     std::vector<std::string> notes;  // fit and plot notes: kDetail lines (log.txt only)
   };
   std::future<ExportOutcome> export_job_;  // a background export, if one is running
+  Journal journal_;                   // what was applied from outside, in order
+  std::vector<RunSnapshot> bookmarks_;
+  bool replaying_ = false;            // inside restore(): quiet, requests dropped
+  bool accept_restore_ = false;
+  std::optional<std::string> restore_request_;
 };
 
 }  // namespace rainslide::app

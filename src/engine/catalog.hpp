@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/heap_bytes.hpp"
 #include "engine/observables.hpp"
 #include "engine/particles.hpp"
 
@@ -24,6 +25,8 @@ class EventCatalog {
   [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
   [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return triggers_; }
   [[nodiscard]] bool ongoing() const { return !events_.empty() && events_.back().ongoing(); }
+  // What a copy allocates.
+  [[nodiscard]] std::size_t heap_bytes() const { return engine::heap_bytes_of(events_, triggers_); }
 
  private:
   std::vector<EventRecord> events_;

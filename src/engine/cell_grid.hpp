@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/cell_list.hpp"
+#include "engine/heap_bytes.hpp"
 #include "engine/params.hpp"
 
 namespace rainslide::engine {
@@ -48,6 +49,9 @@ class CellGrid {
       }
     }
   }
+
+  // What a copy allocates.
+  [[nodiscard]] std::size_t heap_bytes() const { return engine::heap_bytes_of(head_, next_, prev_, cell_); }
 
  private:
   [[nodiscard]] int cell_index_x(Real x) const;

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "engine/heap_bytes.hpp"
 #include "engine/pair_loop.hpp"
 #include "engine/pair_potential.hpp"
 #include "engine/params.hpp"
@@ -23,6 +24,11 @@ class CellList {
   [[nodiscard]] Real closest2() const { return closest2_; }
   // Which vector instructions the pair loop uses (all give the same bits; for tests).
   void set_simd_path(SimdPath path) { simd_path_ = path; }
+  // What a copy allocates (the Verlet list and its gathered arrays).
+  [[nodiscard]] std::size_t heap_bytes() const {
+    return engine::heap_bytes_of(cell_start_, order_, position_, force_, cell_of_, fill_, direct_.a,
+                                 direct_.b, wrapped_.a, wrapped_.b, position_built_);
+  }
 
  private:
   void build(const Particles& particles, const Domain& domain, Real reach);

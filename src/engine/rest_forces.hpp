@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/cell_grid.hpp"
+#include "engine/heap_bytes.hpp"
 #include "engine/pair_potential.hpp"
 #include "engine/particles.hpp"
 
@@ -36,6 +37,10 @@ class RestForces {
   // changed, so they are due a look at Eq. 2 as much as the newly perturbed.
   [[nodiscard]] const std::vector<int>& restored() const { return restored_; }
   [[nodiscard]] bool restored_all() const { return restored_all_; }
+  // What a copy allocates.
+  [[nodiscard]] std::size_t heap_bytes() const {
+    return engine::heap_bytes_of(fx_, fy_, perturbed_, flag_, dirty_, restored_);
+  }
 
  private:
   RealArray fx_, fy_;  // [force]

@@ -17,6 +17,17 @@
 #include "engine/trigger.hpp"
 
 namespace rainslide::engine {
+
+std::size_t Simulation::snapshot_bytes() const {
+  const Particles& p = particles_;
+  return sizeof(*this) +
+         heap_bytes_of(p.x, p.y, p.vx, p.vy, p.fx, p.fy, p.dry_mass, p.water, p.pore_pressure_ratio,
+                       p.status, p.last_event, surface_.cohesion, surface_.friction_factor) +
+         cells_.heap_bytes() + grid_.heap_bytes() + rest_.heap_bytes() + catalog_.heap_bytes() +
+         heap_bytes_of(factor_, cohesion_, g_sin_, g_cos_, box_x_lo_, box_x_hi_, box_y_lo_,
+                       box_y_hi_, total_mass_, inverse_mass_, mover_friction_factor_, movers_,
+                       changed_, look_);
+}
 namespace {
 
 // body(i) for every mover i, ascending. When everyone moves (the bulk of an avalanche, the

@@ -97,6 +97,12 @@ class Simulation {
   [[nodiscard]] PairPotential pair_potential() const;
   [[nodiscard]] Domain domain() const;
 
+  // A Simulation holds only values (arrays, vectors, plain structs; no pointer into itself, no
+  // cache keyed by an address), so a copy is an exact snapshot: the copy and the original step
+  // on bit for bit alike. [bytes] What such a copy holds: the object and everything it
+  // allocates (particle arrays, surface fields, neighbour lists, rest forces, the catalog).
+  [[nodiscard]] std::size_t snapshot_bytes() const;
+
  private:
   void initialise();
   void derive();

@@ -1,5 +1,8 @@
 // Lua bindings that act on the run or the app: pause, stop, export.csv/plots, paint.
+#include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "script/bindings.hpp"
 
@@ -44,6 +47,65 @@ int request_export(lua_State* L, const char* kind) {
 
 int l_export_csv(lua_State* L) { return request_export(L, "csv"); }
 int l_export_plots(lua_State* L) { return request_export(L, "plots"); }
+
+// Bookmark names: as export names, so they can name files later (save/resume).
+int l_snapshot(lua_State* L) {
+  const char* name = luaL_checkstring(L, 1);
+  if (name[0] == '\0' || !valid_export_name(name))
+    return luaL_error(L, "snapshot: name '%s' may only use letters, digits, '_', '-' and '.' "
+                         "(1 to 64, not starting with '.')", name);
+  Context& c = context(L);
+  require_simulation(L, c, "snapshot()");
+  if (!guarded(c, [&] {
+        c.pending.snapshots.emplace_back(name);
+        const auto& o = c.sim->observables();
+        std::erase_if(c.bookmarks, [&](const BookmarkInfo& b) { return b.name == name; });
+        c.bookmarks.push_back({name, o.step, o.rain_time, o.dynamics_time});
+      }))
+    return raise(L, c);
+  return 0;
+}
+
+int l_restore(lua_State* L) {
+  const char* name = luaL_checkstring(L, 1);
+  Context& c = context(L);
+  require_simulation(L, c, "restore()");
+  if (!guarded(c, [&] {
+        std::string known;
+        for (const BookmarkInfo& b : c.bookmarks) {
+          if (b.name == name) {
+            c.pending.restore = name;
+            return;
+          }
+          known += (known.empty() ? "" : ", ") + b.name;
+        }
+        throw std::invalid_argument("restore: no bookmark '" + std::string(name) + "' (" +
+                                    (known.empty() ? "none yet: snapshot(name) or 'b' sets one"
+                                                   : "bookmarks: " + known) +
+                                    ")");
+      }))
+    return raise(L, c);
+  return 0;
+}
+
+int l_bookmarks(lua_State* L) {
+  Context& c = context(L);
+  lua_createtable(L, static_cast<int>(std::min<std::size_t>(c.bookmarks.size(), 1u << 20)), 0);
+  for (std::size_t k = 0; k < c.bookmarks.size(); ++k) {
+    const BookmarkInfo& b = c.bookmarks[k];
+    lua_createtable(L, 0, 4);
+    lua_pushstring(L, b.name.c_str());
+    lua_setfield(L, -2, "name");
+    lua_pushinteger(L, static_cast<lua_Integer>(b.step));
+    lua_setfield(L, -2, "step");
+    lua_pushnumber(L, b.rain_time);
+    lua_setfield(L, -2, "t");
+    lua_pushnumber(L, b.dynamics_time);
+    lua_setfield(L, -2, "dynamics_time");
+    lua_rawseti(L, -2, static_cast<lua_Integer>(k + 1));
+  }
+  return 1;
+}
 
 engine::SurfaceField check_field(lua_State* L, int idx) {
   static const char* const kFields[] = {"cohesion", "friction_factor", nullptr};
@@ -117,7 +179,9 @@ int paint_now(lua_State* L, Context& c, engine::SurfaceField field, int fn) {
 
 void open_control_api(lua_State* L, int base) {
   static const luaL_Reg functions[] = {
-      {"pause", l_pause}, {"stop", l_stop}, {"paint", l_paint}, {nullptr, nullptr}};
+      {"pause", l_pause},       {"stop", l_stop},       {"paint", l_paint},
+      {"snapshot", l_snapshot}, {"restore", l_restore}, {"bookmarks", l_bookmarks},
+      {nullptr, nullptr}};
   lua_pushvalue(L, base);
   luaL_setfuncs(L, functions, 0);
   lua_pop(L, 1);

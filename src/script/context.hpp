@@ -133,6 +133,7 @@ struct Context {
   // The run.
   engine::Simulation* sim = nullptr;  // only during attach/after_step/run_line
   StepRequests pending;
+  std::vector<BookmarkInfo> bookmarks;  // the app's, plus snapshot() calls not yet taken
   std::vector<Timer> timers;
   std::vector<Watch> watches;
   std::vector<Handler> on_start, on_step, on_event_start, on_event_end;

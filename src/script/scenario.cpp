@@ -354,6 +354,10 @@ StepRequests Scenario::after_step(engine::Simulation& sim) {
   return take_requests(c);
 }
 
+void Scenario::set_bookmarks(std::vector<BookmarkInfo> bookmarks) {
+  context_->bookmarks = std::move(bookmarks);
+}
+
 StepRequests Scenario::run_line(engine::Simulation& sim, const std::string& code) {
   Context& c = *context_;
   SimulationScope scope(c, sim);

@@ -54,6 +54,16 @@ struct StepRequests {
   bool pause = false;                 // pause()
   std::vector<ExportRequest> exports; // export.csv() / export.plots()
   bool stop = false;                  // stop(): end the run
+  std::vector<std::string> snapshots; // snapshot(name): bookmarks to take after this call
+  std::optional<std::string> restore; // restore(name): the last one asked for
+};
+
+// A bookmark as bookmarks() lists it (the app keeps the snapshots themselves).
+struct BookmarkInfo {
+  std::string name;
+  std::int64_t step = 0;
+  double rain_time = 0;       // [time]
+  double dynamics_time = 0;   // [time]
 };
 
 // One registered callback, as callbacks() lists it.
@@ -108,6 +118,8 @@ class Scenario {
   // Runs one line of Lua (the UI's ':' line) in the scenario's environment; an expression's
   // value comes back as a message. Throws ScriptError (file "(console)").
   StepRequests run_line(engine::Simulation& sim, const std::string& code);
+  // The bookmarks the app holds, for bookmarks() and restore()'s check of the name.
+  void set_bookmarks(std::vector<BookmarkInfo> bookmarks);
 
  private:
   explicit Scenario(std::unique_ptr<Context> context);

@@ -71,6 +71,11 @@ void History::clear() {
   pending_count_ = 0;
 }
 
+void History::truncate(double time) {
+  while (!samples_.empty() && samples_.back().time > time) samples_.pop_back();
+  pending_count_ = 0;
+}
+
 std::vector<Sample> resample(const std::vector<Sample>& samples, int columns) {
   const auto n = static_cast<long>(samples.size());
   if (columns <= 0) return {};

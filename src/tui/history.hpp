@@ -37,6 +37,9 @@ class History {
   void note_min_safety(double min_safety);
   void note_friction(double friction);  // likewise, the effective static friction
   void clear();
+  // Forgets the buckets that end after `time` (dynamics clock), and the half-filled one: the
+  // chart after a rewind shows the run up to where it went back to.
+  void truncate(double time);
   // The full buckets, oldest first.
   [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
   // Everything pushed so far: the full buckets and, if any, the newest, half-filled one (what a

@@ -11,6 +11,8 @@ namespace k = keys;
 // Keys that do one thing in two directions share a help line.
 constexpr std::string_view kRainHelp = "rain intensity up / down (0 .. 8 in steps, then x2)";
 constexpr std::string_view kSlopeHelp = "slope angle +1 / -1 deg";
+constexpr std::string_view kRewindHelp = "rewind: to the last snapshot / to before the last avalanche";
+constexpr std::string_view kBookmarkHelp = "bookmark here (b1 ...) / list them; :restore(\"b1\") goes back";
 constexpr std::string_view kScrollHelp = "log: back / forward a page, oldest / newest (live)";
 constexpr std::array kTable{
     KeyBinding{'q', "q", "quit (the run's files are flushed)", A::kQuit},
@@ -46,6 +48,11 @@ constexpr std::array kTable{
     KeyBinding{'f', "f", "follow a moving particle / stop (or click one)", A::kFollow},
     KeyBinding{'e', "e", "export data and plots now", A::kExport},
     KeyBinding{'R', "R", "reload the scenario file and restart", A::kReload},
+    KeyBinding{'<', "<", kRewindHelp, A::kRewind},
+    KeyBinding{',', ",", kRewindHelp, A::kRewind},
+    KeyBinding{'E', "E", kRewindHelp, A::kRewindEvent},
+    KeyBinding{'b', "b", kBookmarkHelp, A::kBookmark},
+    KeyBinding{'B', "B", kBookmarkHelp, A::kListBookmarks},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -52,6 +52,10 @@ enum class Action {
   kFollow,
   kExport,
   kReload,
+  kRewind,        // back to the previous automatic snapshot
+  kRewindEvent,   // back to just before the last avalanche started
+  kBookmark,
+  kListBookmarks,
   kRedraw,
   kCommandLine,
 };

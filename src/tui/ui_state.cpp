@@ -225,6 +225,10 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
       }
     case Action::kExport: return {Request::kExport, ""};
     case Action::kReload: return {Request::kReload, ""};
+    case Action::kRewind: return {Request::kRewind, ""};
+    case Action::kRewindEvent: return {Request::kRewindEvent, ""};
+    case Action::kBookmark: return {Request::kBookmark, ""};
+    case Action::kListBookmarks: return {Request::kListBookmarks, ""};
     case Action::kRedraw: return {Request::kRedraw, ""};
     case Action::kCommandLine: ui.command.open(); return {};
   }

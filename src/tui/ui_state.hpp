@@ -78,6 +78,10 @@ enum class Request {
   kExport,
   kReload,
   kRedraw,
+  kRewind,       // the live loop restores its previous ring snapshot
+  kRewindEvent,  // ... the one before the last event started
+  kBookmark,
+  kListBookmarks,
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,
