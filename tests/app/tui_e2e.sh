@@ -373,4 +373,47 @@ for ((i = 0; i < 100; i++)); do [[ -s $WORK/status2 ]] && break; sleep 0.05; don
 grep -q "error: (console):1: state has no field 'movng'" "$WORK/out_lesson/log.txt" ||
   fail "log.txt lacks the error"
 pass "PgUp scrolls the log back with a marker, End returns to live, L shows the big log; log.txt has the error"
+
+# Rewind (issue 12): a bookmark, run on, '<' goes back to the previous snapshot and the run goes
+# on from there; :restore("b1") returns to the bookmark's step; the rewound run writes DIR.2.
+{
+  echo '#!/usr/bin/env bash'
+  printf '%q ' "$BIN" sim1 --out "$WORK/out_rewind" --seed 1
+  echo
+  echo "echo \$? > \"$WORK/status3\"; exec sleep 600"
+} >"$WORK/rewind.sh"
+chmod +x "$WORK/rewind.sh"
+tm respawn-pane -k -t "$T" "env -u NO_COLOR LC_ALL=C.UTF-8 TERM=tmux-256color $WORK/rewind.sh"
+wait_for 'sim1.*RUNNING' 15
+sleep 1
+tm send-keys -t "$T" b
+wait_for 'bookmark b1 at t = ' 3
+sleep 1.5
+tm send-keys -t "$T" Space
+wait_for 'sim1.*PAUSED' 3
+before=$(value 'step')
+tm send-keys -t "$T" '<'
+wait_for 'rewound to t = ' 20
+back=$(value 'step')
+((back < before)) || fail "'<' left the step at $back (was $before)"
+tm send-keys -t "$T" Space
+wait_for 'sim1.*RUNNING' 3
+sleep 1
+((  $(value 'step') > back )) || fail "the rewound run does not step on from $back"
+[[ -f $WORK/out_rewind.2/timeseries.csv ]] || fail "the rewound run writes no $WORK/out_rewind.2"
+tm send-keys -t "$T" B
+wait_for 'bookmark b1: t = ' 3
+b1=$(sed -nE 's/.*bookmark b1: t = [0-9.]+, dynamics [0-9.]+, step ([0-9]+).*/\1/p' "$WORK/out_rewind.2/log.txt" | tail -n 1)
+[[ -n $b1 ]] || fail "B did not list b1 with its step in log.txt"
+
+tm send-keys -t "$T" ':'
+tm send-keys -t "$T" -l 'restore("b1")'
+tm send-keys -t "$T" Enter
+wait_for 'restored b1' 20
+[[ $(value 'step') == "$b1" ]] || fail ":restore(\"b1\") went to step $(value 'step'), the bookmark is at $b1"
+tm send-keys -t "$T" q
+for ((i = 0; i < 100; i++)); do [[ -s $WORK/status3 ]] && break; sleep 0.05; done
+[[ $(cat "$WORK/status3" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after rewinding"
+[[ -f $WORK/out_rewind.3/run.json && -f $WORK/out_rewind/run.json ]] || fail "a rewind overwrote a run folder"
+pass "b bookmarks, < rewinds and the run goes on (in DIR.2), B lists, :restore(\"b1\") returns to its step"
 echo "PASS: tui end-to-end"
