@@ -108,7 +108,8 @@ std::filesystem::path next_free_folder(const std::filesystem::path& dir) {
     base = base.parent_path() / base.stem();
   for (int n = 2;; ++n) {
     std::filesystem::path candidate = base;
-    candidate += "." + std::to_string(n);
+    candidate += '.';  // (not "." + ...: GCC 12 warns falsely, -Wrestrict)
+    candidate += std::to_string(n);
     if (!std::filesystem::exists(candidate)) return candidate;
   }
 }
