@@ -41,6 +41,12 @@ constexpr std::size_t kLogWindow = 200;  // lines handed to a frame (more than a
 // Rain intensities the i / I keys step through; above the last one I doubles.
 constexpr double kRainLadder[] = {0, 0.25, 0.5, 1, 2, 4, 8};
 constexpr double kSlopeStep = 1;  // [deg] per a / A
+// The speed an avalanche is watched at after N: 5 time units per second.
+constexpr int kWatchSpeedIndex = [] {
+  int k = 0;
+  while (k + 1 < static_cast<int>(tui::kSpeeds.size()) && tui::kSpeeds[static_cast<std::size_t>(k)] < 5) ++k;
+  return k;
+}();
 
 // The rewind ring: a snapshot every kRingInterval on the dynamics clock and at every event's
 // start, the last kRingSize of them, fewer when they would hold more than kRingBytes
@@ -212,6 +218,8 @@ class LiveLoop {
       if (ui_.follow < p.size()) tui::update_track(ui_, p.x[ui_.follow], p.y[ui_.follow]);
     }
     ++steps_in_window_;
+    if (runner_->take_next_avalanche_request()) start_chase();
+    follow_chase();
     take_pause();
     take_restore();
     if (!more || runner_->status() != RunStatus::kRunning) {
@@ -254,6 +262,54 @@ class LiveLoop {
     if (ui_.log_scroll > 0) ui_.log_scroll = std::min(ui_.log_scroll + added, log_.size() - 1);
   }
 
+  // N / next_avalanche(): full speed until the next event starts, then a speed a class can
+  // follow (5x, or slower if the view already ran slower), then a pause when it ends.
+  void start_chase() {
+    if (!running()) return note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
+    if (chase_ == Chase::kOff) chase_speed_ = ui_.speed_index;
+    chase_ = Chase::kToStart;
+    chase_event_ = runner_->simulation().events().size();
+    ui_.speed_index = static_cast<int>(tui::kSpeeds.size()) - 1;
+    ui_.paused = false;
+    debt_ = 0;
+    note(tui::LogEntry::Kind::kInfo, "running at full speed to the next avalanche (it slows down to "
+                                     "watch it and pauses when it ends)");
+  }
+
+  void follow_chase() {
+    if (chase_ == Chase::kOff) return;
+    const auto& events = runner_->simulation().events();
+    if (chase_ == Chase::kToStart && events.size() > chase_event_) {
+      chase_ = Chase::kToEnd;
+      ui_.speed_index = std::min(chase_speed_, kWatchSpeedIndex);
+      debt_ = 0;
+      note(tui::LogEntry::Kind::kInfo,
+           "avalanche " + std::to_string(events[chase_event_].id) + " started: watching at " +
+               speed_text(ui_.speed()) + ", it pauses when it ends");
+    }
+    if (chase_ == Chase::kToEnd && chase_event_ < events.size() && !events[chase_event_].ongoing()) {
+      chase_ = Chase::kOff;
+      ui_.paused = true;
+      debt_ = 0;
+      const auto& e = events[chase_event_];
+      note(tui::LogEntry::Kind::kInfo,
+           "avalanche " + std::to_string(e.id) + " ended (" + std::to_string(e.particles) +
+               (e.particles == 1 ? " particle" : " particles") + "): paused; N runs to the next");
+    }
+  }
+
+  static std::string speed_text(double speed) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%gx", speed);
+    return text;
+  }
+
+  void cancel_chase(const char* why) {
+    if (chase_ == Chase::kOff) return;
+    chase_ = Chase::kOff;
+    note(tui::LogEntry::Kind::kInfo, std::string("run to the next avalanche cancelled: ") + why);
+  }
+
   // Acts on a pause the run asked for (pause(), a script error).
   void take_pause() {
     switch (runner_->take_pause_request()) {
@@ -290,6 +346,7 @@ class LiveLoop {
       case tui::Request::kRewindEvent: rewind_to_event(); break;
       case tui::Request::kBookmark: bookmark(); break;
       case tui::Request::kListBookmarks: list_bookmarks(); break;
+      case tui::Request::kNextAvalanche: start_chase(); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
         try {
@@ -304,6 +361,7 @@ class LiveLoop {
       case tui::Request::kSpeedChanged:
       case tui::Request::kPauseChanged:
         debt_ = 0;  // the lag is measured from the last change
+        cancel_chase("the speed or pause changed by hand");
         if (!ui_.paused && !running())
           note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
         break;
@@ -446,6 +504,7 @@ class LiveLoop {
     finish();  // the old run's files are complete and stay where they are
     owned_ = std::move(fresh);
     runner_ = owned_.get();
+    chase_ = Chase::kOff;
     runner_log_seen_ = runner_->log().end();  // the replay's lines are log.txt's only
     finished_ = false;
     const auto& o = runner_->simulation().observables();
@@ -493,6 +552,7 @@ class LiveLoop {
       std::unique_ptr<Runner> fresh = options_.make_runner();
       owned_ = std::move(fresh);  // the previous owned runner (if any) is released here
       runner_ = owned_.get();
+      chase_ = Chase::kOff;
       runner_log_seen_ = 0;
       finished_ = false;
       history_.clear();
@@ -565,6 +625,10 @@ class LiveLoop {
   std::size_t runner_log_seen_ = 0;  // sequence number of the run's next line to copy
   double debt_ = 0;               // [sim time] owed to the requested speed
   bool finished_ = false;         // runner_->finish() was called
+  // Running to the next avalanche (N): waiting for it to start, then for it to end.
+  enum class Chase { kOff, kToStart, kToEnd } chase_ = Chase::kOff;
+  std::size_t chase_event_ = 0;   // index in events() of the avalanche awaited or watched
+  int chase_speed_ = 0;           // the speed index before the chase
   double rain_before_off_ = 0;
   std::deque<RunSnapshot> ring_;       // the automatic snapshots, oldest first
   double next_ring_time_ = 0;          // [time] dynamics clock of the next ring snapshot

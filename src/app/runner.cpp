@@ -219,6 +219,14 @@ void Runner::handle(const script::StepRequests& requests) {
     log(LogLine::Kind::kInfo, "bookmark " + name + " at t = " +
                                   tui::format_number(simulation_->observables().rain_time));
   }
+  if (requests.next_avalanche) {
+    if (accept_restore_)
+      next_avalanche_request_ = true;
+    else if (!next_avalanche_refused_)  // once: a script may ask at every event
+      log(LogLine::Kind::kInfo, "next_avalanche(): only the live view slows down for an avalanche; "
+                                "the run goes on at full speed");
+    next_avalanche_refused_ = next_avalanche_refused_ || !accept_restore_;
+  }
   if (requests.restore) {
     if (accept_restore_)
       restore_request_ = requests.restore;
@@ -394,6 +402,7 @@ std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progr
   fresh->replaying_ = false;
   fresh->pause_request_ = PauseRequest::kNone;
   fresh->restore_request_.reset();
+  fresh->next_avalanche_request_ = false;
   fresh->bookmarks_ = bookmarks_;
   fresh->accept_restore_ = accept_restore_;
   fresh->publish_bookmarks();

@@ -139,6 +139,12 @@ class Runner {
   // The live view performs the scenario's restore(name) requests (take_restore_request());
   // without accepting them (headless) a request is refused with a warning and the run goes on.
   void accept_restore_requests(bool accept) { accept_restore_ = accept; }
+  // The scenario's next_avalanche() since the last call (live view only, like restore).
+  [[nodiscard]] bool take_next_avalanche_request() {
+    const bool asked = next_avalanche_request_;
+    next_avalanche_request_ = false;
+    return asked;
+  }
   [[nodiscard]] std::optional<std::string> take_restore_request();
 
  private:
@@ -177,6 +183,8 @@ class Runner {
   bool replaying_ = false;            // inside restore(): quiet, requests dropped
   bool accept_restore_ = false;
   std::optional<std::string> restore_request_;
+  bool next_avalanche_request_ = false;
+  bool next_avalanche_refused_ = false;  // the headless note was given
 };
 
 }  // namespace rainslide::app

@@ -14,6 +14,13 @@ int l_pause(lua_State* L) {
   return 0;
 }
 
+// next_avalanche(): the live view runs at full speed to the next event's start, slows down to
+// watch it and pauses at its end; a headless run (already at full speed) goes on.
+int l_next_avalanche(lua_State* L) {
+  context(L).pending.next_avalanche = true;
+  return 0;
+}
+
 int l_stop(lua_State* L) {
   context(L).pending.stop = true;
   return 0;
@@ -181,7 +188,7 @@ void open_control_api(lua_State* L, int base) {
   static const luaL_Reg functions[] = {
       {"pause", l_pause},       {"stop", l_stop},       {"paint", l_paint},
       {"snapshot", l_snapshot}, {"restore", l_restore}, {"bookmarks", l_bookmarks},
-      {nullptr, nullptr}};
+      {"next_avalanche", l_next_avalanche}, {nullptr, nullptr}};
   lua_pushvalue(L, base);
   luaL_setfuncs(L, functions, 0);
   lua_pop(L, 1);

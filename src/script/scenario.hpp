@@ -56,6 +56,7 @@ struct StepRequests {
   bool stop = false;                  // stop(): end the run
   std::vector<std::string> snapshots; // snapshot(name): bookmarks to take after this call
   std::optional<std::string> restore; // restore(name): the last one asked for
+  bool next_avalanche = false;        // next_avalanche(): run to the next event, watch it, pause
 };
 
 // A bookmark as bookmarks() lists it (the app keeps the snapshots themselves).

@@ -53,6 +53,8 @@ constexpr std::array kTable{
     KeyBinding{'E', "E", kRewindHelp, A::kRewindEvent},
     KeyBinding{'b', "b", kBookmarkHelp, A::kBookmark},
     KeyBinding{'B', "B", kBookmarkHelp, A::kListBookmarks},
+    KeyBinding{'N', "N", "next avalanche: full speed to it, watch it at 5x, pause at its end",
+               A::kNextAvalanche},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -56,6 +56,7 @@ enum class Action {
   kRewindEvent,   // back to just before the last avalanche started
   kBookmark,
   kListBookmarks,
+  kNextAvalanche,  // full speed to the next event, watch it, pause at its end
   kRedraw,
   kCommandLine,
 };

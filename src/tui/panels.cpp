@@ -443,7 +443,7 @@ void draw_footer(CellBuffer& buf, const Rect& r, const UiState& ui, const Glyphs
   }
   // In the order a lesson needs them; those that do not fit whole are left to `?`.
   static constexpr std::string_view kHints[] = {
-      "q quit", "? help",  "space pause", "r rain",    "I/i rain I", "A/a slope", "v view",
+      "q quit", "? help",  "space pause", "N next avalanche", "r rain", "I/i rain I", "A/a slope", "v view",
       "e export", "+/- speed", ". step", ": lua", "L log",    "f follow",  "z/Z zoom",
       "hjkl pan", "R reload"};
   std::string hints;

@@ -229,6 +229,7 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
     case Action::kRewindEvent: return {Request::kRewindEvent, ""};
     case Action::kBookmark: return {Request::kBookmark, ""};
     case Action::kListBookmarks: return {Request::kListBookmarks, ""};
+    case Action::kNextAvalanche: return {Request::kNextAvalanche, ""};
     case Action::kRedraw: return {Request::kRedraw, ""};
     case Action::kCommandLine: ui.command.open(); return {};
   }

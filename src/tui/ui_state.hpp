@@ -82,6 +82,7 @@ enum class Request {
   kRewindEvent,  // ... the one before the last event started
   kBookmark,
   kListBookmarks,
+  kNextAvalanche,  // the live loop runs to the next event, slows down, pauses at its end
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,

@@ -219,3 +219,27 @@ TEST_CASE("bookmarks from Lua and restore requests") {
   restored->run_lua("say('%d %s %d', #bookmarks(), bookmarks()[1].name, bookmarks()[1].step)");
   CHECK(restored->log().back().text == "1 b1 100");
 }
+
+TEST_CASE("next_avalanche() asks the live view once per call; a headless run says so once") {
+  const auto dir = fresh_dir("next_avalanche");
+  const auto script = write_scenario(dir);
+  app::Runner runner(options(script, {}));
+  REQUIRE(runner.step());
+  runner.run_lua("next_avalanche()");
+  runner.run_lua("next_avalanche()");
+  CHECK_FALSE(runner.take_next_avalanche_request());  // headless: nothing to slow down
+  std::size_t notes = 0;
+  for (std::size_t k = runner.log().first(); k < runner.log().end(); ++k)
+    if (runner.log().at(k).text.find("next_avalanche(): only the live view") != std::string::npos) ++notes;
+  CHECK(notes == 1);
+  runner.accept_restore_requests(true);
+  runner.run_lua("next_avalanche()");
+  CHECK(runner.take_next_avalanche_request());
+  CHECK_FALSE(runner.take_next_avalanche_request());  // taken once
+  // A replay (restore) drops the request like every other request from the past.
+  runner.run_lua("at(clock.rain + 0.02, function() next_avalanche() end)");
+  for (int s = 0; s < 5; ++s) REQUIRE(runner.step());
+  CHECK(runner.take_next_avalanche_request());
+  auto restored = runner.restore(runner.snapshot());
+  CHECK_FALSE(restored->take_next_avalanche_request());
+}

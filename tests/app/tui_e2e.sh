@@ -416,4 +416,27 @@ for ((i = 0; i < 100; i++)); do [[ -s $WORK/status3 ]] && break; sleep 0.05; don
 [[ $(cat "$WORK/status3" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after rewinding"
 [[ -f $WORK/out_rewind.3/run.json && -f $WORK/out_rewind/run.json ]] || fail "a rewind overwrote a run folder"
 pass "b bookmarks, < rewinds and the run goes on (in DIR.2), B lists, :restore(\"b1\") returns to its step"
+
+# Run to the next avalanche (issue 12): N runs at full speed until an event starts, watches it
+# at 5x and pauses when it ends, with nothing moving.
+{
+  echo '#!/usr/bin/env bash'
+  printf '%q ' "$BIN" sim1 --out "$WORK/out_chase" --seed 1
+  echo
+  echo "echo \$? > \"$WORK/status4\"; exec sleep 600"
+} >"$WORK/chase.sh"
+chmod +x "$WORK/chase.sh"
+tm respawn-pane -k -t "$T" "env -u NO_COLOR LC_ALL=C.UTF-8 TERM=tmux-256color $WORK/chase.sh"
+wait_for 'sim1.*RUNNING' 15
+tm send-keys -t "$T" N
+wait_for 'running at full speed to the next avalanche' 3
+wait_for 'avalanche [0-9]+ ended \([0-9]+ particles?\): paused' 90
+screen | grep -Eq 'sim1 +seed 1 +PAUSED' || fail "N did not pause at the avalanche's end"
+grep -q 'started: watching at 5x' "$WORK/out_chase/log.txt" || fail "N did not slow down to watch the avalanche"
+(( $(value 'events') >= 1 )) || fail "no event counted after N"
+[[ $(value 'moving') == 0 ]] || fail "particles still move when N paused ($(value 'moving'))"
+tm send-keys -t "$T" q
+for ((i = 0; i < 100; i++)); do [[ -s $WORK/status4 ]] && break; sleep 0.05; done
+[[ $(cat "$WORK/status4" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after N"
+pass "N runs to the next avalanche, watches it at 5x and pauses at its end with nothing moving"
 echo "PASS: tui end-to-end"

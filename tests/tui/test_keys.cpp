@@ -86,7 +86,7 @@ TEST_CASE("rain intensity, slope angle and log keys", "[keys]") {
 }
 
 TEST_CASE("the help overlay shows every line of the table", "[keys]") {
-  CellBuffer b(100, 30);
+  CellBuffer b(120, 60);  // tall enough for all of it (a shorter screen scrolls: below)
   draw_help(b, unicode_glyphs());
   for (const auto& l : help_lines()) {
     INFO(l.description);
