@@ -45,8 +45,9 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   cell_x_ = domain.length / ncx_;
   cell_y_ = domain.width / ncy_;
   const int n = particles.size();
-  const int ncell = ncx_ * ncy_;
-  cell_start_.assign(static_cast<std::size_t>(ncell) + 1, 0);
+  // 64-bit: validate() bounds the count (kSizeLimits.cells), this keeps the product exact.
+  const std::size_t ncell = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(ncy_);
+  cell_start_.assign(ncell + 1, 0);
   cell_of_.resize(static_cast<std::size_t>(n));
   const Real inv_x = 1 / cell_x_, inv_y = 1 / cell_y_;
   // Locals: the int stores below could otherwise alias ncx_ and ncy_.
@@ -70,7 +71,7 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
     ++count[c];
     ++active;
   }
-  for (int c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(static_cast<std::size_t>(active));
   // Two sentinels after the particles, far apart and far away: the padding pairs of the list.
   const std::size_t slots = 2 * (order_.size() + 2);

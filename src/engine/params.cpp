@@ -24,11 +24,70 @@ void non_negative(Real x, const char* name) {
   require(x >= 0 && std::isfinite(x), name, "must be a finite number >= 0", x);
 }
 
+std::string memory(std::int64_t count, std::int64_t bytes_each) {
+  const double bytes = static_cast<double>(count) * static_cast<double>(bytes_each);
+  std::ostringstream out;
+  out.precision(3);
+  if (bytes >= 1e12) out << bytes / 1e12 << " TB";
+  else if (bytes >= 1e9) out << bytes / 1e9 << " GB";
+  else out << bytes / 1e6 << " MB";
+  return out.str();
+}
+
+// "<what> = <count> <noun> (about M): at most <max> (about M); <advice>"
+void within(std::int64_t count, std::int64_t max, std::int64_t bytes_each, const std::string& what,
+            const char* noun, const char* advice) {
+  if (count <= max) return;
+  std::ostringstream message;
+  message << what << " = " << count << ' ' << noun << " (about " << memory(count, bytes_each)
+          << "): at most " << max << " (about " << memory(max, bytes_each) << "); " << advice;
+  throw std::invalid_argument(message.str());
+}
+
+// a * b for counts in [1, 2^62], saturating at 2^62 (a count that large is refused anyway).
+std::int64_t product(std::int64_t a, std::int64_t b) {
+  constexpr std::int64_t kSaturated = std::int64_t{1} << 62;
+  std::int64_t result = 0;
+  if (__builtin_mul_overflow(a, b, &result) || result > kSaturated) return kSaturated;
+  return result;
+}
+
+// The sizes of the arrays the engine allocates, in 64 bits, against kSizeLimits. Runs after
+// the lengths and cell sides are known finite and positive.
+void validate_sizes(const Params& p) {
+  const auto& limits = kSizeLimits;
+  // The cell list and the linked cells use cells of side >= cutoff (the list's are larger).
+  const std::int64_t cells_x = cell_count(p.slope_length, p.cutoff, false);
+  const std::int64_t cells_y = cell_count(p.slope_width, p.cutoff, false);
+  within(product(cells_x, cells_y), limits.cells,
+         limits.bytes_per_cell, "slope_length / cutoff * slope_width / cutoff", "cells",
+         "lower slope_length or slope_width, or raise cutoff");
+  const std::int64_t surface_x = cell_count(p.slope_length, p.surface_cell, true);
+  const std::int64_t surface_y = cell_count(p.slope_width, p.surface_cell, true);
+  within(product(surface_x, surface_y), limits.surface_cells, limits.bytes_per_surface_cell,
+         "slope_length / surface_cell * slope_width / surface_cell", "surface cells",
+         "raise surface_cell, or lower slope_length or slope_width");
+}
+
 }  // namespace
+
+std::int64_t cell_count(Real extent, Real side, bool round_up) {
+  const Real ratio = extent / side;
+  constexpr Real kHuge = 4.611686018427387904e18;  // 2^62
+  if (!(ratio < kHuge)) return std::int64_t{1} << 62;
+  const Real cells = round_up ? std::ceil(ratio) : std::floor(ratio);
+  return cells < 1 ? 1 : static_cast<std::int64_t>(cells);
+}
+
+void check_particle_count(std::int64_t n, const std::string& what) {
+  within(n, kSizeLimits.particles, kSizeLimits.bytes_per_particle, what, "particles",
+         what == "grid_nx * grid_ny" ? "lower grid_nx or grid_ny" : "use a smaller frame");
+}
 
 void validate(const Params& p) {
   require(p.grid_nx >= 1, "grid_nx", "must be >= 1", p.grid_nx);
   require(p.grid_ny >= 1, "grid_ny", "must be >= 1", p.grid_ny);
+  check_particle_count(std::int64_t{p.grid_nx} * std::int64_t{p.grid_ny}, "grid_nx * grid_ny");
   positive(p.grid_spacing, "grid_spacing");
   positive(p.slope_length, "slope_length");
   positive(p.slope_width, "slope_width");
@@ -73,6 +132,7 @@ void validate(const Params& p) {
   non_negative(p.cohesion, "cohesion");
   non_negative(p.cohesion_noise, "cohesion_noise");
   positive(p.surface_cell, "surface_cell");
+  validate_sizes(p);
   non_negative(p.rain_intensity, "rain_intensity");
   non_negative(p.rain_rate, "rain_rate");
   require(p.water_capacity > 0 && std::isfinite(p.water_capacity), "water_capacity",
@@ -102,6 +162,21 @@ void validate(const Params& p) {
             p.gravity);
   non_negative(p.velocity_threshold, "velocity_threshold");
   positive(p.dt, "dt");
+  const ModelBounds& bounds = kModelBounds;
+  require(p.dt >= bounds.min_dt && p.dt <= bounds.max_dt, "dt",
+          "must be in [1e-06, 10]: below, a run writes a row per step for ever; above, one step "
+          "outlasts every process of the model",
+          p.dt);
+  require(p.rain_intensity <= bounds.max_rain_intensity, "rain_intensity",
+          "must be <= 1000 (a thousand times the paper's rain)", p.rain_intensity);
+  const Real intake = p.rain_intensity * p.rain_rate * p.dt;
+  if (!(intake <= bounds.max_intake_per_step)) {
+    std::ostringstream message;
+    message << "parameter rain_rate = " << p.rain_rate << ": rain_intensity * rain_rate * dt = "
+            << intake << " is the water one step adds per unit of mass; at most "
+            << bounds.max_intake_per_step << " (lower rain_rate, rain_intensity or dt)";
+    throw std::invalid_argument(message.str());
+  }
   positive(p.max_displacement, "max_displacement");
   positive(p.substeps_per_contact_period, "substeps_per_contact_period");
   if (p.epsilon == 0) {

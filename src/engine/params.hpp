@@ -114,6 +114,32 @@ struct Params {
 // Throws std::invalid_argument naming the first offending parameter.
 void validate(const Params& params);
 
+// Sizes the engine allocates from the parameters, checked by validate() before any allocation
+// (docs/reliability.md "Sizes"). The maxima keep a run within a classroom machine's memory and
+// every index within int.
+struct SizeLimits {
+  std::int64_t particles;      // grid_nx * grid_ny
+  std::int64_t bytes_per_particle;  // estimate: state, cell list, Verlet pairs, output rows
+  std::int64_t cells;          // linked cells of side cutoff over the slope
+  std::int64_t bytes_per_cell;
+  std::int64_t surface_cells;  // quenched surface fields, cells of side surface_cell
+  std::int64_t bytes_per_surface_cell;
+};
+inline constexpr SizeLimits kSizeLimits{4'000'000, 320, 16'777'216, 8, 4'194'304, 16};
+// Where the model stops meaning anything (docs/reliability.md "Numbers"), checked by validate().
+struct ModelBounds {
+  Real max_rain_intensity;     // I: a thousand times the paper's rain
+  Real max_intake_per_step;    // I * rain_rate * dt: water a step adds per unit of (dry) mass
+  Real min_dt, max_dt;         // [time] the rain / output step
+};
+inline constexpr ModelBounds kModelBounds{1e3, 1, 1e-6, 10};
+// Throws std::invalid_argument when n particles (from a grid or a --from frame) exceed the
+// maximum; `what` names where the count comes from.
+void check_particle_count(std::int64_t n, const std::string& what);
+// Cells of side `side` over an extent (floor or ceil of extent / side, at least 1), in 64 bits;
+// +inf-safe: a count beyond 2^62 is returned as 2^62.
+std::int64_t cell_count(Real extent, Real side, bool round_up);
+
 // eps actually used: params.epsilon, or (0) the value that makes a contact carry
 // contact_strength dry weights m g at 0.9 x 2r.
 Real effective_epsilon(const Params& params);

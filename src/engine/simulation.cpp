@@ -77,12 +77,30 @@ Simulation::Simulation(const Params& params, const Particles& initial)
       throw std::invalid_argument(m.str());
     }
     const Real r_u = particles_.pore_pressure_ratio[i];
-    if (!(particles_.dry_mass[i] > 0) || !(particles_.water[i] >= 0) ||
+    if (!(particles_.dry_mass[i] > 0) || !std::isfinite(particles_.dry_mass[i]) ||
+        !(particles_.water[i] >= 0) ||
         !std::isfinite(particles_.water[i]) || !(r_u >= 0 && r_u < 1) ||
         !std::isfinite(particles_.vx[i]) || !std::isfinite(particles_.vy[i]))
       throw std::invalid_argument("initial particle " + std::to_string(i) +
-                                  ": mass must be > 0, water >= 0, pore pressure ratio in "
-                                  "[0, 1) and velocity finite");
+                                  ": mass must be finite and > 0, water finite and >= 0, pore "
+                                  "pressure ratio in [0, 1) and velocity finite");
+    // A number that is finite but overflows once the step works with it (the total mass, the
+    // kinetic energy) is a numerical failure of the input, as a non-finite one would be.
+    const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
+    const Real speed2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
+    if (!std::isfinite(total_mass * speed2) || !std::isfinite(total_mass * params_.gravity)) {
+      std::ostringstream m;
+      m << "initial particle " << i << ": mass " << particles_.dry_mass[i] << ", water "
+        << particles_.water[i] << ", velocity (" << particles_.vx[i] << ", " << particles_.vy[i]
+        << ") overflow its weight or kinetic energy";
+      throw NumericalError(m.str());
+    }
+    if (particles_.status[i] == ParticleStatus::kResting && speed2 != 0) {
+      std::ostringstream m;
+      m << "initial particle " << i << " is resting (moving = 0) with velocity ("
+        << particles_.vx[i] << ", " << particles_.vy[i] << "): a resting particle has v = 0";
+      throw std::invalid_argument(m.str());
+    }
     if (params_.hydrology == Hydrology::kReservoir &&
         particles_.water[i] > params_.water_capacity * particles_.dry_mass[i] * (1 + 1e-12))
       throw std::invalid_argument("initial particle " + std::to_string(i) + ": water " +
@@ -388,6 +406,17 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
     const Real resistance = strength.static_resistance(factor[i], pressure[i], total_mass,
                                                        g_cos[i], cohesion[i], saturation);
     if (overcomes(total_mass * g_sin[i] + fx[i], fy[i], resistance)) try_trigger(i);
+  }
+  // Water that overflows a double (compounding multiplicative rain, an extreme frame) ends the
+  // run here, before any output holds an inf; validate() bounds a step's intake, not its sum.
+  if (!std::isfinite(water_sum) || !std::isfinite(observables_.runoff + runoff)) {
+    failed_ = true;
+    std::ostringstream m;
+    m << "the water on the slope overflowed at rain time " << observables_.rain_time
+      << " (total " << water_sum << ", runoff " << observables_.runoff + runoff
+      << "): rain_intensity " << params_.rain_intensity << " and rain_rate " << params_.rain_rate
+      << " compound beyond a double; lower them";
+    throw NumericalError(m.str());
   }
   total_water_ = water_sum;
   observables_.runoff += runoff;

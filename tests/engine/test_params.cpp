@@ -149,3 +149,79 @@ TEST_CASE("a painted field is what the particle standing on it feels") {
   CHECK(sim.cohesion_at(7 * 5 + 3) == 0.123);
   CHECK(sim.cohesion_at(3 * 5 + 7 % 5) != 0.123);
 }
+
+TEST_CASE("sizes are checked in 64 bits against the stated maxima before anything is allocated") {
+  const auto& limits = engine::kSizeLimits;
+  // The 65536 x 65537 grid: the product wraps int; 64 bits name it exactly.
+  engine::Params p;
+  p.grid_nx = 65536;
+  p.grid_ny = 65537;
+  p.slope_length = 65536;
+  p.slope_width = 65537;
+  CHECK_THROWS_WITH(engine::validate(p), Contains("grid_nx * grid_ny = 4295032832 particles") &&
+                                             Contains("at most 4000000") &&
+                                             Contains("lower grid_nx or grid_ny"));
+  CHECK_THROWS_AS(engine::Simulation(p), std::invalid_argument);
+  p = engine::Params{};
+  p.grid_nx = 1000000000;
+  p.slope_length = 1e9;
+  CHECK_THROWS_WITH(engine::validate(p), Contains("grid_nx * grid_ny = 50000000000 particles"));
+  // Exactly at the maximum passes the size check (the rest of the parameters are valid).
+  p = engine::Params{};
+  p.grid_nx = 2000;
+  p.grid_ny = 2000;
+  p.slope_length = 2000;
+  p.slope_width = 2000;
+  REQUIRE(std::int64_t{p.grid_nx} * p.grid_ny == limits.particles);
+  CHECK_NOTHROW(engine::validate(p));
+  p.grid_ny = 2001;
+  p.slope_width = 2001;
+  CHECK_THROWS_WITH(engine::validate(p), Contains("4002000 particles"));
+
+  // 2^32 linked cells of side cutoff (the CellList wrap), and 2^32 surface cells.
+  p = engine::Params{};
+  p.slope_length = 65536;
+  p.slope_width = 65536;
+  CHECK_THROWS_WITH(engine::validate(p), Contains("slope_length / cutoff * slope_width / cutoff = "
+                                                  "4294967296 cells"));
+  p.cutoff = 16;  // 4096 x 4096 = 2^24 cells: the maximum; the surface cells now exceed theirs
+  REQUIRE(engine::cell_count(p.slope_length, p.cutoff, false) *
+              engine::cell_count(p.slope_width, p.cutoff, false) == limits.cells);
+  CHECK_THROWS_WITH(engine::validate(p), Contains("surface_cell") && Contains("4294967296 surface"));
+  p.surface_cell = 4096;  // the 16 x 16 surface grid passes
+  CHECK_NOTHROW(engine::validate(p));
+  p = engine::Params{};
+  p.surface_cell = 1e-3;  // 1e5 x 5e4 = 5e9 cells: the bad_alloc
+  CHECK_THROWS_WITH(engine::validate(p), Contains("5000000000 surface cells") &&
+                                             Contains("raise surface_cell"));
+  p.surface_cell = 1e-300;  // the ratio overflows the count: still refused, not wrapped
+  CHECK_THROWS_WITH(engine::validate(p), Contains("surface cells"));
+  // The count rounds as the arrays do: floor for the cell list, ceil for the surface.
+  CHECK(engine::cell_count(100.5, 1, false) == 100);
+  CHECK(engine::cell_count(100.5, 1, true) == 101);
+  CHECK(engine::cell_count(0.5, 1, false) == 1);
+}
+
+TEST_CASE("rain and dt are bounded where the model stops meaning anything") {
+  const auto& bounds = engine::kModelBounds;
+  rejects([](auto& p) { p.rain_intensity = 1e308; }, "parameter rain_intensity = 1e+308");
+  rejects([&](auto& p) { p.rain_intensity = bounds.max_rain_intensity * 1.001; },
+          "parameter rain_intensity");
+  // The reproducers: a step adding 1000 dry masses of water, and 1e300.
+  rejects([](auto& p) { p.rain_rate = 1e3, p.rain_intensity = 100; },
+          "rain_intensity * rain_rate * dt = 1000");
+  rejects([](auto& p) { p.rain_rate = 1e300; }, "parameter rain_rate = 1e+300");
+  rejects([](auto& p) { p.dt = 1e-300; }, "parameter dt = 1e-300");
+  rejects([&](auto& p) { p.dt = bounds.max_dt * 1.01; }, "parameter dt");
+  engine::Params p;
+  p.dt = bounds.min_dt;
+  CHECK_NOTHROW(engine::validate(p));
+  p.dt = 0.01;
+  p.rain_intensity = bounds.max_rain_intensity;
+  p.rain_rate = bounds.max_intake_per_step / (p.rain_intensity * p.dt);  // exactly at the bound
+  CHECK_NOTHROW(engine::validate(p));
+  // A run-time change goes through the same check (Lua rain() is SetRainIntensity).
+  engine::Simulation sim(engine::Params{});
+  CHECK_THROWS_WITH(sim.apply(engine::SetRainIntensity{1e308}), Contains("rain_intensity"));
+  CHECK(sim.params().rain_intensity == 1);
+}

@@ -1,6 +1,7 @@
 // Rain intake (Eq. 5): mean and variance of one step's intake; conservation of particle count.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 
 #include "engine/simulation.hpp"
 #include "engine_test_support.hpp"
@@ -116,4 +117,30 @@ TEST_CASE("time-scale separation: the rain clock stands still while anything sli
     }
     CHECK(sliding_steps > 0);
   }
+}
+
+TEST_CASE("water that compounds past a double is a numerical failure at that step, never an inf") {
+  engine::Params p = quiet_slope(4);
+  p.slope_angle = 0;        // however heavy the particles grow, nothing drives them downslope
+  p.rain_intensity = 1000;  // the largest intake validate() allows: a step at most doubles M
+  p.rain_rate = 0.1;
+  REQUIRE(p.rain_intensity * p.rain_rate * p.dt == Approx(engine::kModelBounds.max_intake_per_step));
+  engine::Simulation sim(p);
+  double last_total = 0;
+  bool failed = false;
+  for (int s = 0; s < 5000 && !failed; ++s) {
+    try {
+      sim.step();
+      last_total = sim.observables().total_water;
+      REQUIRE(std::isfinite(last_total));
+    } catch (const engine::NumericalError& e) {
+      failed = true;
+      CHECK_THAT(e.what(), Catch::Matchers::Contains("overflowed") &&
+                               Catch::Matchers::Contains("rain_intensity 1000"));
+    }
+  }
+  REQUIRE(failed);
+  // With at most a doubling per step, the sum overflows only after it passed DBL_MAX / 2.
+  CHECK(last_total > std::numeric_limits<double>::max() / 4);
+  CHECK_THROWS_AS(sim.step(), engine::NumericalError);  // and the simulation stays failed
 }
