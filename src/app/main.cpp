@@ -7,6 +7,7 @@
 #include "app/cli.hpp"
 #include "app/headless.hpp"
 #include "app/live.hpp"
+#include "app/terminal_text.hpp"
 #include "app/runner.hpp"
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
@@ -32,14 +33,18 @@ std::unique_ptr<app::Runner> make_runner(const app::RunOptions& options, int& ex
   try {
     return std::make_unique<app::Runner>(options);
   } catch (const rainslide::script::ScriptError& error) {
-    std::cerr << "rainslide: " << error.what() << '\n';
-    if (!error.traceback().empty()) std::cerr << error.traceback() << '\n';
+    // The script's own words reach the terminal escaped (a scenario may print anything).
+    std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
+    if (!error.traceback().empty()) std::cerr << app::escape_controls(error.traceback()) << '\n';
     exit_code = app::kExitScriptError;
   } catch (const std::invalid_argument& error) {
-    std::cerr << "rainslide: " << error.what() << '\n';
+    std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
     exit_code = app::kExitUsage;
+  } catch (const engine::NumericalError& error) {  // a --from frame with values past a double
+    std::cerr << "rainslide: numerical failure: " << app::escape_controls(error.what()) << '\n';
+    exit_code = app::kExitNumerical;
   } catch (const std::exception& error) {
-    std::cerr << "rainslide: " << error.what() << '\n';
+    std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
     exit_code = app::kExitOutput;
   }
   return nullptr;
@@ -85,7 +90,7 @@ int plot_folders(const app::CliRequest& request) {
     for (const auto& note : report.notes) std::cout << "note: " << note << '\n';
     return app::kExitOk;
   } catch (const std::exception& error) {
-    std::cerr << "rainslide plot: " << error.what() << '\n';
+    std::cerr << "rainslide plot: " << app::escape_controls(error.what()) << '\n';
     return app::kExitOutput;
   }
 }

@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -109,7 +110,7 @@ PropertyColumns parse_properties(const std::string& comment) {
 
 engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
   struct Row {
     double x, y, vx, vy, mass, water, pore_pressure_ratio;
     bool moving;
@@ -117,9 +118,8 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
   std::vector<Row> last;
   std::string line;
   long line_number = 0;
-  auto fail = [&](const std::string& why) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(line_number) + ": " + why);
-  };
+  auto where = [&] { return file.string() + ":" + std::to_string(line_number) + ": "; };
+  auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
@@ -130,6 +130,12 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       fail("expected the particle count of a frame");
     }
     if (count < 0) fail("negative particle count");
+    // Before anything is reserved: a count line is the file's word, not a size to trust.
+    try {
+      engine::check_particle_count(count, "the frame's particle count");
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
     if (!std::getline(in, line)) fail("missing comment line");
     ++line_number;
     // Properties by name, so files with more (or fewer) of them read as well; what a frame does
@@ -169,6 +175,8 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
         const auto result = std::from_chars(f.data(), f.data() + f.size(), v);
         if (result.ec != std::errc() || result.ptr != f.data() + f.size())
           fail("malformed particle line: '" + f + "' is not a number");
+        if (!std::isfinite(v))
+          throw engine::NumericalError(where() + "'" + f + "' is not a finite number");
         return v;
       };
       Row r{};
@@ -184,7 +192,7 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
     }
     last = std::move(frame);
   }
-  if (last.empty()) throw std::runtime_error(file.string() + ": no frame with particles");
+  if (last.empty()) throw std::invalid_argument(file.string() + ": no frame with particles");
   engine::Particles particles;
   particles.resize(static_cast<int>(last.size()));
   for (std::size_t k = 0; k < last.size(); ++k) {

@@ -14,7 +14,9 @@ namespace rainslide::exporter {
 void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std::string& scenario);
 
 // The last frame of a file written by write_xyz_frame, as particles to start a run from
-// (ids renumbered 0..n-1 in file order). Throws std::runtime_error naming file and line.
+// (ids renumbered 0..n-1 in file order). Throws std::invalid_argument naming file and line for
+// a file that does not parse (or a count beyond engine::kSizeLimits), engine::NumericalError
+// for a value that is not finite (inf, nan).
 engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass);
 
 }  // namespace rainslide::exporter
