@@ -4,20 +4,67 @@
 #include "engine/params.hpp"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 
 namespace rainslide::app {
 namespace {
 
-void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string>& sets) {
+// Each option is checked as --set checks a parameter: a bad value ends the parse with the
+// option, the value and the rule (exit 2), rather than running with a wrapped or ignored value.
+const CLI::Validator kFinitePositive(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
+      if (!(value > 0) || !std::isfinite(value))
+        return "'" + text + "' must be a finite number > 0";
+      return {};
+    },
+    "NUMBER > 0");
+
+const CLI::Validator kPositiveInteger(
+    [](std::string& text) -> std::string {
+      int value = 0;
+      const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+          value < 1)
+        return "'" + text + "' must be a whole number in [1, 2147483647]";
+      return {};
+    },
+    "INTEGER >= 1");
+
+const CLI::Validator kNotEmpty(
+    [](std::string& text) -> std::string {
+      return text.empty() ? "must not be empty (leave the option out for the default)" : "";
+    },
+    "PATH");
+
+// A seed is a 64-bit unsigned integer, written in decimal: "-1" is refused, not wrapped.
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size())
+    throw std::invalid_argument("--seed " + text +
+                                ": expected an integer in [0, 18446744073709551615]");
+  return seed;
+}
+
+void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string>& sets,
+                     std::string& seed_text) {
   RunOptions& run = request.run;
   app.add_option("scenario", run.scenario,
                  "preset (default, sim1, sim1b, sim2, sim3) or a scenario file (.lua)")
       ->capture_default_str();
-  app.add_option("--until,-t", run.until, "horizon on the rain clock [time] (default: the scenario's)");
-  app.add_option("--out,-o", run.out_dir, "output folder (default: runs/<scenario>)");
-  app.add_option("--seed,-s", run.seed, "random seed (overrides the scenario's)");
+  app.add_option("--until,-t", run.until, "horizon on the rain clock [time] (default: the scenario's)")
+      ->check(kFinitePositive);
+  app.add_option("--out,-o", run.out_dir, "output folder (default: runs/<scenario>)")
+      ->check(kNotEmpty);
+  app.add_option("--seed,-s", seed_text, "random seed (overrides the scenario's)")
+      ->type_name("UINT64");
   app.add_option("--reading,-r", run.reading,
                  "how the paper's numbers are read: effective (default), cgs or paper "
                  "(overrides the scenario's; docs/model.md)")
@@ -25,12 +72,13 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
   app.add_option("--set", sets, "set a parameter before the start: --set slope_angle=40 (repeatable)")
       ->type_name("KEY=VALUE");
   app.add_option("--frames", run.frame_interval,
-                 "write extended-XYZ frames to frames.xyz every this much rain time");
+                 "write extended-XYZ frames to frames.xyz every this much rain time")
+      ->check(kFinitePositive);
   app.add_option("--from", run.initial_frames, "start from the last frame of an .xyz file")
-      ->check(CLI::ExistingFile);
+      ->check(kNotEmpty & CLI::ExistingFile);
   app.add_option("--quiet-stride", run.quiet_stride,
                  "timeseries row every this many steps without motion (1: every step)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveInteger)
       ->capture_default_str();
 }
 
@@ -65,11 +113,12 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
                "not a terminal)."};
   app.set_version_flag("--version", "rainslide " + version_string());
   std::vector<std::string> live_sets, run_sets;
-  add_run_options(app, request, live_sets);
+  std::string live_seed, run_seed;
+  add_run_options(app, request, live_sets, live_seed);
 
   CLI::App* run = app.add_subcommand("run", "run headless and write a run folder");
   CliRequest run_request;
-  add_run_options(*run, run_request, run_sets);
+  add_run_options(*run, run_request, run_sets, run_seed);
   run->add_flag("--plots", run_request.plots, "write plots into OUT/plots at the end");
   run->add_flag("--quiet,-q", run_request.quiet, "no progress bar and no summary");
 
@@ -77,7 +126,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   plot->add_option("dirs", request.plot_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
   plot->add_option("--label", request.plot_labels, "legend label per folder (repeatable)");
   plot->add_option("--out,-o", request.plot_out,
-                   "where to write (default DIR/plots; several folders: FIRST/comparison)");
+                   "where to write (default DIR/plots; several folders: FIRST/comparison)")
+      ->check(kNotEmpty);
   plot->add_flag("--log-energy", request.plot_log_energy,
                  "kinetic energy on a log axis (energy, compare_energy)");
   plot->add_option("--clock", request.plot_clock,
@@ -102,6 +152,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   try {
     if (run->parsed()) {
       run_request.mode = Mode::kRun;
+      if (run->count("--seed") > 0) run_request.run.seed = parse_seed(run_seed);
       split_sets(run_sets, run_request.run);
       request = run_request;
     } else if (plot->parsed()) {
@@ -110,6 +161,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       request.mode = Mode::kParams;
     } else {
       request.mode = Mode::kLive;
+      if (app.count("--seed") > 0) request.run.seed = parse_seed(live_seed);
       split_sets(live_sets, request.run);
     }
   } catch (const std::invalid_argument& error) {

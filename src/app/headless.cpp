@@ -1,6 +1,8 @@
 // Headless runs: signal-safe stop flag, progress on stderr only when it is a terminal.
 #include "app/headless.hpp"
 
+#include "app/terminal_text.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -66,12 +68,13 @@ void print_summary(const Runner& runner, std::ostream& out) {
   const auto& o = sim.observables();
   int moved = 0;
   for (int i = 0; i < sim.particles().size(); ++i) moved += sim.particles().last_event[i] >= 0;
-  out << "scenario " << runner.scenario_name() << ", seed " << runner.seed() << ": rain clock t = "
+  out << "scenario " << escape_controls(runner.scenario_name()) << ", seed " << runner.seed() << ": rain clock t = "
       << o.rain_time << ", dynamics clock t = " << o.dynamics_time << "\n"
       << "  events " << o.events << ", triggers " << o.triggered << ", particles moved " << moved
       << " of " << sim.particles().size() << ", left the slope " << o.left << "\n";
   if (!runner.options().out_dir.empty())
-    out << "  outputs in " << runner.options().out_dir.string() << "/ (timeseries.csv, events.csv, "
+    out << "  outputs in " << escape_controls(runner.options().out_dir.string())
+        << "/ (timeseries.csv, events.csv, "
         << "triggers.csv, particles.csv, run.json)\n";
 }
 
@@ -89,7 +92,8 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
       if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
       if (progress) err << '\r' << std::string(100, ' ') << '\r';
       const bool problem = line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
-      (problem ? err : out) << "[t = " << line.rain_time << "] " << line.text << '\n';
+      (problem ? err : out) << "[t = " << line.rain_time << "] " << escape_controls(line.text)
+                            << '\n';
     }
   };
   while (runner.step()) {
@@ -109,8 +113,10 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
   if (runner.status() == RunStatus::kInterrupted)
-    err << "interrupted: outputs so far are in " << runner.options().out_dir.string() << "\n";
-  if (plots && !runner.options().out_dir.empty()) out << runner.export_now() << '\n';
+    err << "interrupted: outputs so far are in "
+        << escape_controls(runner.options().out_dir.string()) << "\n";
+  if (plots && !runner.options().out_dir.empty())
+    out << escape_controls(runner.export_now()) << '\n';
   if (!quiet) print_summary(runner, out);
   return exit_code_for(runner.status());
 }

@@ -5,6 +5,7 @@ bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
+passes=0
 expect() {  # expect STATUS PATTERN -- command...
   local want=$1 pattern=$2
   shift 3
@@ -16,6 +17,7 @@ expect() {  # expect STATUS PATTERN -- command...
     failures=$((failures + 1))
   else
     echo "ok: $* -> $status"
+    passes=$((passes + 1))
   fi
 }
 cd "$work"
@@ -45,5 +47,47 @@ expect 0 "files written to ok/plots" -- "$bin" plot ok --log-energy --clock rain
 grep -q 'logy = 1' ok/plots/energy.gp && grep -q 'clock = "rain"' ok/plots/energy.gp ||
   { echo "FAIL: --log-energy / --clock rain not in energy.gp"; failures=$((failures + 1)); }
 expect 2 "" -- "$bin" plot ok --clock wall
-echo "$((18 - failures)) passed, $failures failed"
+# Sizes (issue 13 item 1): refused before any allocation, the parameters named, exit 2.
+expect 2 "grid_nx \* grid_ny = 50000000000 particles" -- "$bin" run sim1 --until 1 --out big \
+  --set grid_nx=1000000000 --set slope_length=1e9
+[ ! -e big ] || { echo "FAIL: a refused run made its folder"; failures=$((failures + 1)); }
+expect 2 "5000000000 surface cells" -- "$bin" run sim1 --until 1 --out big --set surface_cell=1e-3
+printf 'scenario { name = "g" }\nset { grid_nx = 65536, grid_ny = 65537, slope_length = 65536, slope_width = 65537 }\n' > grid.lua
+# From a scenario's set{} it is the scenario's error (exit 3), at its line.
+expect 3 "grid.lua:2: set{}: grid_nx \* grid_ny = 4295032832 particles" -- "$bin" run grid.lua --until 1 --out big
+# Numbers (item 4): rain bounded where Eq. 5 stops meaning anything, dt floored, exit 2 up front;
+# a frame whose values are not finite or overflow is a numerical failure (exit 4).
+small="--set grid_nx=4 --set grid_ny=4"
+expect 2 "rain_intensity \* rain_rate \* dt = 1000 " -- "$bin" run sim1 --until 1 --out n \
+  --set rain_rate=1e3 --set rain_intensity=100
+expect 2 "parameter rain_rate = 1e+300" -- "$bin" run sim1 --until 1 --out n --set rain_rate=1e300
+expect 2 "parameter dt = 1e-300: must be in \[1e-06, 10\]" -- "$bin" run sim1 --until 1 --out n --set dt=1e-300
+printf 'scenario { name = "r" }\nset { grid_nx = 4, grid_ny = 4 }\nat(0.1, function() rain(1e308) end)\n' > r.lua
+expect 3 "r.lua:3: rain(): parameter rain_intensity = 1e+308: must be <= 1000" -- "$bin" run r.lua --until 1 --out r
+grep -q 'inf' r/timeseries.csv && { echo "FAIL: inf in r/timeseries.csv"; failures=$((failures + 1)); }
+expect 0 "" -- "$bin" run sim1 --until 0.5 --out fr $small --frames 0.5 --quiet
+sed 's/^\(P 0 [^ ]* [^ ]* [^ ]* \)[^ ]*/\11e308/' fr/frames.xyz > fast.xyz
+expect 4 "initial particle 0: .* velocity (1e+308, 0) overflow" -- "$bin" run sim1 --until 1 --out n $small --from fast.xyz
+printf '1\nProperties=species:S:1:pos:R:3\nP 1 inf 0\n' > inf.xyz
+expect 4 "inf.xyz:3: 'inf' is not a finite number" -- "$bin" run sim1 --until 1 --out n --from inf.xyz
+# CLI hygiene (item 5): every option checked like --set, exit 2 with the reason.
+for bad in -1 nan 0; do
+  expect 2 "--until: '$bad' must be a finite number > 0" -- "$bin" run sim1 --until "$bad" --out n
+  expect 2 "--frames: '$bad' must be a finite number > 0" -- "$bin" run sim1 --until 1 --frames "$bad" --out n
+done
+expect 2 "--seed -1: expected an integer in \[0, 18446744073709551615\]" -- "$bin" run sim1 --until 1 --seed -1 --out n
+expect 2 "--out: must not be empty" -- "$bin" run sim1 --until 1 --out ""
+expect 2 "--quiet-stride: '0' must be a whole number" -- "$bin" run sim1 --until 1 --quiet-stride 0 --out n
+[ ! -e n ] && [ ! -e runs ] || { echo "FAIL: a refused run wrote a folder"; failures=$((failures + 1)); }
+printf '1\nProperties=species:S:1:pos:R:3\nP 1 x 0\n' > bad.xyz
+expect 2 "bad.xyz:3: malformed particle line: 'x' is not a number" -- "$bin" run sim1 --until 1 --out n --from bad.xyz
+printf '99999999999\nProperties=species:S:1:pos:R:3\nP 1 1 0\n' > huge.xyz
+expect 2 "huge.xyz:1: the frame's particle count = 99999999999 particles" -- "$bin" run sim1 --until 1 --out n --from huge.xyz
+# Headless text: a scenario's controls are shown escaped and never reach the terminal raw.
+printf 'scenario { name = "s" }\nset { grid_nx = 4, grid_ny = 4 }\nat(0.1, function() say("\\27]52;c;aGVsbG8=\\7\\27[2J") end)\nat(0.2, function() error("\\27[2Jgone") end)\n' > say.lua
+expect 3 '\\x1b]52;c;aGVsbG8=\\x07\\x1b\[2J' -- "$bin" run say.lua --until 1 --out say
+"$bin" run say.lua --until 1 --out say >say.out 2>&1
+grep -q "$(printf '\033')" say.out && { echo "FAIL: an ESC reached the terminal"; failures=$((failures + 1)); }
+grep -q 'say.lua:4: \\x1b\[2Jgone' say.out || { echo "FAIL: error text not escaped"; failures=$((failures + 1)); }
+echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
