@@ -61,6 +61,14 @@ CsvTable CsvTable::parse(std::string_view text, std::string name) {
       if (end == text.size()) break;
       continue;
     }
+    // The writer ends every line: one without its '\n' at the end of the file was cut by a
+    // crash or a kill mid-write, and even a well-formed prefix may hold a truncated number.
+    if (have_header && end == text.size()) {
+      table.warnings_.push_back(table.name_ + ":" + std::to_string(line_number) +
+                                ": the last line is incomplete (the writer stopped mid-line): "
+                                "dropped, the rows before it are read");
+      break;
+    }
     auto fields = split_fields(line);
     if (!have_header) {
       for (std::size_t i = 0; i < fields.size(); ++i) {

@@ -12,6 +12,7 @@ namespace rainslide::exporter {
 
 // Plain comma-separated values as the run writer produces them: a header row, then one record per
 // line, no quoting, no comment lines; a trailing '\r' (CRLF files) and blank lines are ignored.
+// A last record without its final '\n' (torn by a crash mid-write) is dropped with a warning.
 // Every error is a std::runtime_error whose message starts "FILE:LINE: ".
 class CsvTable {
  public:
@@ -24,6 +25,8 @@ class CsvTable {
   [[nodiscard]] std::size_t rows() const { return records_.size(); }
   [[nodiscard]] const std::vector<std::string>& header() const { return header_; }
   [[nodiscard]] const std::string& name() const { return name_; }
+  // "FILE:LINE: ..." for what was read around (a torn last line).
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
 
   // Index of a column; throws "FILE:1: missing column 'NAME'" when absent.
   [[nodiscard]] std::size_t column(std::string_view name) const;
@@ -48,6 +51,7 @@ class CsvTable {
   std::string name_;
   std::vector<std::string> header_;
   std::vector<Record> records_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace rainslide::exporter

@@ -248,7 +248,9 @@ RunData read_run_folder(const fs::path& folder) {
       run.notes.push_back(std::string(name) + " not found in " + folder.string());
       return;
     }
-    out = reader(CsvTable::read(file));
+    const CsvTable table = CsvTable::read(file);
+    out = reader(table);
+    run.notes.insert(run.notes.end(), table.warnings().begin(), table.warnings().end());
     has = true;
     ++found;
   };
@@ -267,7 +269,9 @@ RunData read_run_folder(const fs::path& folder) {
   // trigger_vs_slope.csv only comes from the Fig. 3b scenario: its absence is not worth a note.
   const fs::path tvs = folder / "trigger_vs_slope.csv";
   if (fs::exists(tvs, ec)) {
-    run.trigger_vs_slope = read_trigger_vs_slope(CsvTable::read(tvs));
+    const CsvTable table = CsvTable::read(tvs);
+    run.trigger_vs_slope = read_trigger_vs_slope(table);
+    run.notes.insert(run.notes.end(), table.warnings().begin(), table.warnings().end());
     run.has_trigger_vs_slope = true;
     ++found;
   }

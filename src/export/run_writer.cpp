@@ -1,9 +1,13 @@
 // The run folder, written incrementally so nothing computed is lost when a run stops early.
 #include "export/run_writer.hpp"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
@@ -19,10 +23,41 @@ std::int64_t now_ns() {
       .count();
 }
 
+// errno after a failed open or flush, in words (the streams do not keep it).
+std::string reason() {
+  const int error = errno;
+  return error != 0 ? std::strerror(error) : "write error";
+}
+
 std::ofstream open_file(const std::filesystem::path& path) {
+  errno = 0;
   std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write " + path.string() + " (is the folder writable?)");
+  if (!out)
+    throw OutputError("cannot write " + path.string() + ": " + reason() +
+                      " (is the folder writable?)");
   return out;
+}
+
+// `text` as FILE.tmp, then renamed over FILE: the old file stays until the new one is whole.
+void write_whole(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::path temporary = path;
+  temporary += ".tmp";
+  std::error_code ec;
+  {
+    std::ofstream out = open_file(temporary);
+    errno = 0;
+    out << text;
+    out.flush();
+    if (!out) {
+      const std::string why = reason();
+      std::filesystem::remove(temporary, ec);
+      throw OutputError("cannot write " + temporary.string() + ": " + why + " (" +
+                        path.filename().string() + " keeps its previous version)");
+    }
+  }
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw OutputError("cannot rename " + temporary.string() + " to " + path.string() + ": " +
+                            ec.message());
 }
 
 template <class... Values>
@@ -59,7 +94,7 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
     : dir_(dir), info_(std::move(info)) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
-  if (ec) throw std::runtime_error("cannot create output folder " + dir_.string() + ": " + ec.message());
+  if (ec) throw OutputError("cannot create output folder " + dir_.string() + ": " + ec.message());
   timeseries_ = open_file(dir_ / "timeseries.csv");
   events_ = open_file(dir_ / "events.csv");
   triggers_ = open_file(dir_ / "triggers.csv");
@@ -79,10 +114,20 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
   y0_ = sim.particles().y;
   write_run_json(sim, "running", "", 0);
   write_step(sim);  // the initial state is row 0
-  last_flush_ns_ = now_ns();
+  flush();          // a file that cannot be written is found before the run, not after it
+}
+
+void RunWriter::check(const std::ofstream& stream, const char* file) {
+  if (!stream.is_open() || stream) return;
+  const std::string path = (dir_ / file).string();
+  // The first failure of a file keeps its reason: errno is gone by the next check.
+  if (failure_.rfind("cannot write " + path + ":", 0) != 0)
+    failure_ = "cannot write " + path + ": " + reason() + " (rows flushed before are kept)";
+  throw OutputError(failure_);
 }
 
 void RunWriter::write_step(const engine::Simulation& sim) {
+  errno = 0;  // so that check() reports this step's failure, not an older one
   const auto& o = sim.observables();
   const bool active = o.moving > 0 || o.triggered != last_triggered_ || o.substeps > 0;
   last_triggered_ = o.triggered;
@@ -108,6 +153,11 @@ void RunWriter::write_step(const engine::Simulation& sim) {
     write_frame(sim);
     next_frame_ += info_.frame_interval;
   }
+  // A row that did not fit the buffer went to the file just now: a failure shows here at once.
+  check(timeseries_, "timeseries.csv");
+  check(triggers_, "triggers.csv");
+  check(events_, "events.csv");
+  check(frames_, "frames.xyz");
   if (now_ns() - last_flush_ns_ > 1'000'000'000) flush();
 }
 
@@ -116,9 +166,18 @@ void RunWriter::write_frame(const engine::Simulation& sim) {
 }
 
 void RunWriter::flush() {
-  for (std::ofstream* f : {&timeseries_, &events_, &triggers_, &frames_})
-    if (f->is_open()) f->flush();
   last_flush_ns_ = now_ns();
+  const std::pair<std::ofstream*, const char*> files[] = {{&timeseries_, "timeseries.csv"},
+                                                          {&events_, "events.csv"},
+                                                          {&triggers_, "triggers.csv"},
+                                                          {&frames_, "frames.xyz"}};
+  for (const auto& [stream, name] : files) {
+    if (!stream->is_open()) continue;
+    check(*stream, name);  // failed earlier: errno still says why
+    errno = 0;
+    stream->flush();
+    check(*stream, name);
+  }
 }
 
 void RunWriter::finish(const engine::Simulation& sim, const std::string& status,
@@ -132,15 +191,24 @@ void RunWriter::finish(const engine::Simulation& sim, const std::string& status,
 void RunWriter::snapshot(const engine::Simulation& sim, const std::string& status,
                          const std::string& message, double wall_seconds) {
   {
-    std::ofstream particles = open_file(dir_ / "particles.csv");
+    std::ostringstream particles;
     particles << "id,x0,y0,x,y,vx,vy,mass,water,status,saturation,pore_pressure_ratio\n";
     const auto& p = sim.particles();
     for (int i = 0; i < p.size(); ++i)
       put_row(particles, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.dry_mass[i],
               p.water[i], status_name(p.status[i]), sim.saturation_at(i), p.pore_pressure_ratio[i]);
+    write_whole(dir_ / "particles.csv", particles.str());
   }
-  flush();
-  write_run_json(sim, status, message, wall_seconds);
+  // run.json is written even when a CSV file failed, and says so: the folder tells its state.
+  std::string failure;
+  try {
+    flush();
+  } catch (const OutputError& error) {
+    failure = error.what();
+  }
+  write_run_json(sim, status, failure.empty() ? message : message.empty() ? failure : message + "; " + failure,
+                 wall_seconds);
+  if (!failure.empty()) throw OutputError(failure);
 }
 
 void RunWriter::write_run_json(const engine::Simulation& sim, const std::string& status,
@@ -166,8 +234,10 @@ void RunWriter::write_run_json(const engine::Simulation& sim, const std::string&
     std::visit([&](const auto& v) { params[std::string(info.name)] = v; }, value);
   }
   params["seed"] = initial_params_.seed;  // exact, not through a double
-  std::ofstream out = open_file(dir_ / "run.json");
-  out << json.dump(2) << '\n';
+  // Scenario names, paths and error messages may hold any bytes: a bad one becomes U+FFFD
+  // here, before run.json is touched (the strict dump threw after truncating it).
+  write_whole(dir_ / "run.json",
+              json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + '\n');
 }
 
 }  // namespace rainslide::exporter

@@ -4,11 +4,19 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "engine/simulation.hpp"
 
 namespace rainslide::exporter {
+
+// A file of the run folder could not be written (a full disk, a removed folder): the message
+// names the file and the system's reason. What was flushed before stays valid.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct RunWriterConfig {
   std::string scenario;            // preset name or scenario file
@@ -28,10 +36,14 @@ struct RunWriterConfig {
 //   frames.xyz      extended XYZ frames (optional)
 //   run.json        every parameter, seed, version, reading, units, status, wall time (at start
 //                   and at finish())
-// Rows are flushed about once a second of wall time, so an interrupted run keeps what it computed.
+// Rows are flushed about once a second of wall time, so an interrupted run keeps what it computed;
+// every flush is checked (OutputError naming the file). particles.csv and run.json are written
+// whole to FILE.tmp and renamed over FILE, so a reader sees the previous version or the new one,
+// never a torn one; run.json's strings are made valid UTF-8 (U+FFFD for a bad byte) first.
 class RunWriter {
  public:
-  // Creates the folder; throws std::runtime_error naming it when it cannot be written.
+  // Creates the folder and the files (headers flushed); throws OutputError naming the folder or
+  // file when it cannot be written.
   RunWriter(const std::filesystem::path& dir, RunWriterConfig info, const engine::Simulation& sim);
   void write_step(const engine::Simulation& sim);
   // particles.csv and run.json as of now, everything flushed (an export during a run).
@@ -48,6 +60,8 @@ class RunWriter {
   void write_run_json(const engine::Simulation& sim, const std::string& status,
                       const std::string& message, double wall_seconds);
   void write_frame(const engine::Simulation& sim);
+  // Throws OutputError naming `file` when `stream` failed (checked after each flush).
+  void check(const std::ofstream& stream, const char* file);
 
   std::filesystem::path dir_;
   RunWriterConfig info_;
@@ -59,6 +73,7 @@ class RunWriter {
   std::int64_t last_triggered_ = 0;
   double next_frame_ = 0;
   std::int64_t last_flush_ns_ = 0;
+  std::string failure_;  // the last file that failed, with its reason
 };
 
 }  // namespace rainslide::exporter

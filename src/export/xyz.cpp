@@ -108,7 +108,8 @@ PropertyColumns parse_properties(const std::string& comment) {
 
 }  // namespace
 
-engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass) {
+engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
+                                      std::vector<std::string>* warnings) {
   std::ifstream in(file);
   if (!in) throw std::invalid_argument(file.string() + ": cannot open");
   struct Row {
@@ -120,7 +121,16 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
   long line_number = 0;
   auto where = [&] { return file.string() + ":" + std::to_string(line_number) + ": "; };
   auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
-  while (std::getline(in, line)) {
+  // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
+  // whole one before it, with a warning; anywhere else, or with no whole frame, it is an error.
+  auto torn = [&](const std::string& why) {
+    if (last.empty() || !in.eof()) fail(why);
+    if (warnings)
+      warnings->push_back(where() + why + ": the last frame is incomplete; starting from the "
+                                          "frame before it");
+  };
+  bool complete = true;
+  while (complete && std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
     long count = 0;
@@ -136,7 +146,10 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
     } catch (const std::invalid_argument& e) {
       fail(e.what());
     }
-    if (!std::getline(in, line)) fail("missing comment line");
+    if (!std::getline(in, line)) {
+      torn("missing comment line");
+      break;
+    }
     ++line_number;
     // Properties by name, so files with more (or fewer) of them read as well; what a frame does
     // not carry takes its default (mass: default_mass; water, r_u, velocity: 0; resting).
@@ -157,7 +170,13 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
     frame.reserve(static_cast<std::size_t>(count));
     std::vector<std::string> fields;
     for (long k = 0; k < count; ++k) {
-      if (!std::getline(in, line)) fail("frame ends early");
+      // A line without its '\n' at the end of the file was cut mid-write.
+      if (!std::getline(in, line) || in.eof()) {
+        line_number += in.eof() && !line.empty();
+        torn("frame ends early");
+        complete = false;
+        break;
+      }
       ++line_number;
       std::istringstream words(line);
       fields.clear();
@@ -190,7 +209,7 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       r.moving = real(moving, 0, 0) != 0;
       frame.push_back(r);
     }
-    last = std::move(frame);
+    if (complete) last = std::move(frame);
   }
   if (last.empty()) throw std::invalid_argument(file.string() + ": no frame with particles");
   engine::Particles particles;

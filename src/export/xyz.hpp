@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "engine/simulation.hpp"
 
@@ -17,6 +18,9 @@ void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std
 // (ids renumbered 0..n-1 in file order). Throws std::invalid_argument naming file and line for
 // a file that does not parse (or a count beyond engine::kSizeLimits), engine::NumericalError
 // for a value that is not finite (inf, nan).
-engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass);
+// A last frame cut short by the end of the file is skipped for the whole one before it, with a
+// "FILE:LINE: ..." line in `warnings` (when given).
+engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
+                                      std::vector<std::string>* warnings = nullptr);
 
 }  // namespace rainslide::exporter
