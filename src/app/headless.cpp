@@ -112,12 +112,13 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   }
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
-  if (runner.status() == RunStatus::kInterrupted)
+  if (runner.status() == RunStatus::kInterrupted && runner.output_error().empty())
     err << "interrupted: outputs so far are in "
         << escape_controls(runner.options().out_dir.string()) << "\n";
   if (plots && !runner.options().out_dir.empty())
     out << escape_controls(runner.export_now()) << '\n';
   if (!quiet) print_summary(runner, out);
+  if (!runner.output_error().empty()) return kExitOutput;  // the reason is in the log above
   return exit_code_for(runner.status());
 }
 

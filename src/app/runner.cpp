@@ -96,9 +96,10 @@ Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now
   reading_ = scenario_->reading();
   until_ = options_.until > 0 ? options_.until : scenario_->until();
   dynamics_limit_ = options_.dynamics_limit > 0 ? options_.dynamics_limit : 10 * until_ + 1000;
+  std::vector<std::string> frame_warnings;  // logged once the log exists
   if (!options_.initial_frames.empty())
     simulation_ = std::make_unique<engine::Simulation>(
-        params, exporter::read_last_xyz_frame(options_.initial_frames, params.mass));
+        params, exporter::read_last_xyz_frame(options_.initial_frames, params.mass, &frame_warnings));
   else
     simulation_ = std::make_unique<engine::Simulation>(params);
   if (!options_.out_dir.empty()) {
@@ -107,6 +108,7 @@ Runner::Runner(RunOptions options) : options_(std::move(options)), start_ns_(now
     writer_ = std::make_unique<exporter::RunWriter>(options_.out_dir, info, *simulation_);
     log_file_.open(options_.out_dir / "log.txt");
   }
+  for (auto& warning : frame_warnings) log(LogLine::Kind::kWarning, std::move(warning));
   try {
     scenario_->attach(*simulation_);
   } catch (const script::ScriptError& error) {
@@ -225,7 +227,16 @@ bool Runner::step() {
     finish(RunStatus::kNumericalError);
     return false;
   }
-  if (writer_) writer_->write_step(*simulation_);
+  if (writer_) {
+    try {
+      writer_->write_step(*simulation_);
+    } catch (const exporter::OutputError& error) {  // a full disk ends the run, not the process
+      output_error_ = error.what();
+      log(LogLine::Kind::kError, output_error_);
+      finish(RunStatus::kInterrupted);
+      return false;
+    }
+  }
   note_events();
   try {
     handle(scenario_->after_step(*simulation_));
@@ -320,6 +331,7 @@ void Runner::finish(RunStatus status) {
   try {
     writer_->finish(*simulation_, status_name(status), run_message(), wall_seconds());
   } catch (const std::exception& error) {
+    if (output_error_.empty()) output_error_ = error.what();
     log(LogLine::Kind::kError, error.what());
   }
 }

@@ -100,6 +100,8 @@ class Runner {
   [[nodiscard]] const RunOptions& options() const { return options_; }
   [[nodiscard]] double until() const { return until_; }
   [[nodiscard]] RunStatus status() const { return status_; }
+  // Why a file of the output folder could not be written ("" when all were): headless exit 5.
+  [[nodiscard]] const std::string& output_error() const { return output_error_; }
   // The scenario asked to pause (pause(), or a script error with script_errors_pause); clears
   // the request.
   [[nodiscard]] PauseRequest take_pause_request();
@@ -129,6 +131,7 @@ class Runner {
   RunStatus status_ = RunStatus::kRunning;
   PauseRequest pause_request_ = PauseRequest::kNone;
   std::string first_error_;         // the first error, for run.json
+  std::string output_error_;        // the first write failure of the output folder
   std::size_t script_errors_ = 0;   // script errors so far (each paused the run, or ended it)
   std::size_t events_noted_ = 0;    // events already announced in the log
   bool event_start_noted_ = false;

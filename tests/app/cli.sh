@@ -89,5 +89,28 @@ expect 3 '\\x1b]52;c;aGVsbG8=\\x07\\x1b\[2J' -- "$bin" run say.lua --until 1 --o
 "$bin" run say.lua --until 1 --out say >say.out 2>&1
 grep -q "$(printf '\033')" say.out && { echo "FAIL: an ESC reached the terminal"; failures=$((failures + 1)); }
 grep -q 'say.lua:4: \\x1b\[2Jgone' say.out || { echo "FAIL: error text not escaped"; failures=$((failures + 1)); }
+# Outputs (item 3): a file that cannot be written is exit 5 naming it; run.json stays whole.
+for f in timeseries.csv events.csv triggers.csv frames.xyz run.json.tmp particles.csv.tmp; do
+  rm -rf full && mkdir full && ln -s /dev/full "full/$f"
+  expect 5 "cannot write full/$f: No space left on device" -- "$bin" run sim1 --until 1 --out full $small --frames 0.5
+done
+# A disk that fills mid-run (a file size limit): the run stops at once, exit 5; what was flushed
+# reads back, the torn last row dropped with a note.
+(trap '' XFSZ; ulimit -f 16; "$bin" run sim1 --until 100 --out lim $small --quiet-stride 1 -q >lim.out 2>&1)
+status=$?
+[ "$status" -eq 5 ] && grep -q "cannot write lim/timeseries.csv: File too large" lim.out &&
+  grep -q '"message": "cannot write lim/timeseries.csv' lim/run.json ||
+  { echo "FAIL: file size limit -> $status"; cat lim.out; failures=$((failures + 1)); }
+expect 0 "timeseries.csv:[0-9]*: the last line is incomplete" -- "$bin" plot lim
+# Bytes that are not UTF-8 in an error: run.json is valid JSON with U+FFFD, the plot reads it.
+printf 'scenario { name = "u" }\nset { grid_nx = 4, grid_ny = 4 }\nat(0.2, function() error("bad bytes \\255\\254 here") end)\n' > utf.lua
+expect 3 'utf.lua:3: bad bytes \\xff\\xfe here' -- "$bin" run utf.lua --until 1 --out utf
+grep -q "bad bytes $(printf '\357\277\275\357\277\275') here" utf/run.json ||
+  { echo "FAIL: run.json message not sanitised"; failures=$((failures + 1)); }
+expect 0 "files written to utf/plots" -- "$bin" plot utf
+# A run killed mid-write: the torn last line of events.csv is dropped, the folder still plots.
+expect 0 "" -- "$bin" run sim1 --until 1 --out torn $small -q
+printf '1,2.5,3' >> torn/events.csv
+expect 0 "events.csv:2: the last line is incomplete" -- "$bin" plot torn
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
