@@ -16,6 +16,7 @@ add_library(rainslide_export
   plots.cpp
   # --- run writer side ---
   run_writer.cpp
+  folder_lock.cpp
   xyz.cpp
 )
 target_include_directories(rainslide_export PUBLIC "${PROJECT_SOURCE_DIR}/src")

@@ -95,6 +95,7 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw OutputError("cannot create output folder " + dir_.string() + ": " + ec.message());
+  lock_ = FolderLock(dir_);
   timeseries_ = open_file(dir_ / "timeseries.csv");
   events_ = open_file(dir_ / "events.csv");
   triggers_ = open_file(dir_ / "triggers.csv");
@@ -185,6 +186,11 @@ void RunWriter::finish(const engine::Simulation& sim, const std::string& status,
   const auto& events = sim.events();
   for (std::size_t k = events_written_; k < events.size(); ++k) put_event(events_, events[k]);
   events_written_ = events.size();
+  // The folder is complete (or as complete as it will get): another run may start in it.
+  struct Release {
+    FolderLock& lock;
+    ~Release() { lock.release(); }
+  } release{lock_};
   snapshot(sim, status, message, wall_seconds);
 }
 

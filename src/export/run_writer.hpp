@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/simulation.hpp"
+#include "export/folder_lock.hpp"
 
 namespace rainslide::exporter {
 
@@ -42,8 +43,9 @@ struct RunWriterConfig {
 // never a torn one; run.json's strings are made valid UTF-8 (U+FFFD for a bad byte) first.
 class RunWriter {
  public:
-  // Creates the folder and the files (headers flushed); throws OutputError naming the folder or
-  // file when it cannot be written.
+  // Creates the folder, locks it (FolderLock: until finish()) and the files (headers flushed);
+  // throws OutputError naming the folder or file when it cannot be written, or the pid of the
+  // run that holds the folder.
   RunWriter(const std::filesystem::path& dir, RunWriterConfig info, const engine::Simulation& sim);
   void write_step(const engine::Simulation& sim);
   // particles.csv and run.json as of now, everything flushed (an export during a run).
@@ -64,6 +66,7 @@ class RunWriter {
   void check(const std::ofstream& stream, const char* file);
 
   std::filesystem::path dir_;
+  FolderLock lock_;  // before the files: they are opened (truncated) only once it is held
   RunWriterConfig info_;
   std::ofstream timeseries_, events_, triggers_, frames_;
   engine::Params initial_params_;  // run.json records the parameters the run started with

@@ -112,5 +112,14 @@ expect 0 "files written to utf/plots" -- "$bin" plot utf
 expect 0 "" -- "$bin" run sim1 --until 1 --out torn $small -q
 printf '1,2.5,3' >> torn/events.csv
 expect 0 "events.csv:2: the last line is incomplete" -- "$bin" plot torn
+# Two runs into one folder: the second is refused (exit 5, the holder's pid) before it truncates
+# anything. After a SIGKILL the kernel drops the lock: a new run starts, the torn folder plots.
+"$bin" run sim1 --until 3000 --out busy -q >/dev/null 2>&1 &
+holder=$!
+for _ in $(seq 100); do [ -s busy/.lock ] && [ -s busy/timeseries.csv ] && break; sleep 0.05; done
+expect 5 "output folder busy is in use by another run (pid $holder)" -- "$bin" run sim1 --until 1 --out busy
+kill -KILL "$holder"; wait "$holder" 2>/dev/null
+expect 0 "files written to busy/plots" -- "$bin" plot busy
+expect 0 "" -- "$bin" run sim1 --until 1 --out busy $small -q
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

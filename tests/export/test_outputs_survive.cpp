@@ -1,6 +1,10 @@
 // What a run folder keeps through faults: a full disk, bytes that are not UTF-8, a torn last
 // line (a crash or a kill mid-write). Folders are written by RunWriter and read back.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -9,6 +13,7 @@
 #include "engine/params.hpp"
 #include "engine/simulation.hpp"
 #include "export/csv_table.hpp"
+#include "export/folder_lock.hpp"
 #include "export/run_folder.hpp"
 #include "export/run_writer.hpp"
 #include "export/xyz.hpp"
@@ -149,4 +154,19 @@ TEST_CASE("a frames.xyz cut mid-frame (--from) starts from the whole frame befor
   test::write_text(dir / "only.xyz", frame1.substr(0, frame1.size() - 3));
   CHECK_THROWS_WITH(exporter::read_last_xyz_frame(dir / "only.xyz", 1.0),
                     Contains("only.xyz:4: frame ends early"));
+}
+
+TEST_CASE("a run folder has one writer at a time; a finished run lets it go", "[export][faults]") {
+  const auto dir = test::scratch_dir("lock");
+  engine::Simulation sim(tiny_slope());
+  auto first = std::make_unique<exporter::RunWriter>(dir, config(), sim);
+  const std::string pid = std::to_string(::getpid());
+  CHECK_THROWS_WITH(exporter::RunWriter(dir, config(), sim),
+                    Contains("is in use by another run (pid " + pid + ")"));
+  CHECK(nlohmann::json::parse(read_all(dir / "run.json"))["status"] == "running");  // untouched
+  first->finish(sim, "completed", "", 0);
+  CHECK_NOTHROW(exporter::RunWriter(dir, config(), sim));  // and its own end releases it too
+  first.reset();
+  exporter::FolderLock lock(dir);
+  CHECK(lock.held());
 }
