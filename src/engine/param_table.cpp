@@ -76,7 +76,7 @@ Entry choice(std::string_view name, E Params::*member, std::vector<std::string_v
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> table = [] {
     std::vector<Entry> t;
-    t.push_back(integer("grid_nx", &Params::grid_nx, "particles along the slope in the initial grid"));
+    t.push_back(integer("grid_nx", &Params::grid_nx, "particles along the slope in the initial grid (grid_nx * grid_ny <= 4000000)"));
     t.push_back(integer("grid_ny", &Params::grid_ny, "particles across the slope in the initial grid"));
     t.push_back(real("grid_spacing", &Params::grid_spacing, "length", "initial lattice spacing", false));
     t.push_back(real("slope_length", &Params::slope_length, "length", "domain extent downslope (x)", false));
@@ -107,8 +107,8 @@ const std::vector<Entry>& entries() {
     t.push_back(real("suction_cohesion", &Params::suction_cohesion, "force", "apparent cohesion of dry soil, falling linearly to 0 at saturation", true));
     t.push_back(real("surface_cell", &Params::surface_cell, "length", "resolution of the surface fields", false));
     t.push_back(choice("rain_mode", &Params::rain_mode, {"multiplicative", "additive"}, "intake per step I u dt times m + w (multiplicative) or m (additive) (Eq. 5)", true));
-    t.push_back(real("rain_intensity", &Params::rain_intensity, "", "rain intensity I; 0 = dry", true));
-    t.push_back(real("rain_rate", &Params::rain_rate, "1/time", "u in [0, rain_rate): intake as a fraction of mass per time (1e-2 = 1e-4 per step)", true));
+    t.push_back(real("rain_intensity", &Params::rain_intensity, "", "rain intensity I; 0 = dry, at most 1000", true));
+    t.push_back(real("rain_rate", &Params::rain_rate, "1/time", "u in [0, rain_rate): intake as a fraction of mass per time (1e-2 = 1e-4 per step); I rain_rate dt <= 1", true));
     t.push_back(choice("hydrology", &Params::hydrology, {"unbounded", "reservoir"}, "water in the soil: Eq. 5 literally, or capacity + drainage + lagged pore pressure", false));
     t.push_back(real("water_capacity", &Params::water_capacity, "", "water a particle holds at saturation, a fraction of its dry mass (reservoir)", true));
     t.push_back(real("drainage_rate", &Params::drainage_rate, "1/time", "linear-reservoir drainage k_d; 0: no drainage (reservoir)", true));
@@ -116,7 +116,7 @@ const std::vector<Entry>& entries() {
     t.push_back(real("saturated_pore_pressure_ratio", &Params::saturated_pore_pressure_ratio, "", "r_u = u / sigma_n at saturation (reservoir)", true));
     t.push_back(real("initial_saturation", &Params::initial_saturation, "", "water / capacity at t = 0, pore pressure in equilibrium (reservoir)", false));
     t.push_back(real("velocity_threshold", &Params::velocity_threshold, "length/time", "speed below which a particle may stop (Eq. 2)", true));
-    t.push_back(real("dt", &Params::dt, "time", "rain / output step", false));
+    t.push_back(real("dt", &Params::dt, "time", "rain / output step, in [1e-6, 10]", false));
     t.push_back(real("max_displacement", &Params::max_displacement, "sigma", "largest move per sub-step", true));
     t.push_back(real("substeps_per_contact_period", &Params::substeps_per_contact_period, "", "fewest sub-steps per oscillation period of a contact at 2r", true));
     t.push_back(integer("max_substeps", &Params::max_substeps, "sub-steps per step before failing"));
