@@ -164,8 +164,8 @@ void validate(const Params& p) {
   positive(p.dt, "dt");
   const ModelBounds& bounds = kModelBounds;
   require(p.dt >= bounds.min_dt && p.dt <= bounds.max_dt, "dt",
-          "must be in [1e-06, 10]: below, a run writes a row per step for ever; above, one step "
-          "outlasts every process of the model",
+          "must be in [1e-06, 10]: below, the outputs grow while the clock hardly moves; above, "
+          "one step outlasts every time scale of the model",
           p.dt);
   require(p.rain_intensity <= bounds.max_rain_intensity, "rain_intensity",
           "must be <= 1000 (a thousand times the paper's rain)", p.rain_intensity);

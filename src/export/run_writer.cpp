@@ -120,11 +120,12 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
 
 void RunWriter::check(const std::ofstream& stream, const char* file) {
   if (!stream.is_open() || stream) return;
-  const std::string path = (dir_ / file).string();
   // The first failure of a file keeps its reason: errno is gone by the next check.
-  if (failure_.rfind("cannot write " + path + ":", 0) != 0)
-    failure_ = "cannot write " + path + ": " + reason() + " (rows flushed before are kept)";
-  throw OutputError(failure_);
+  std::string& failure = failures_[file];
+  if (failure.empty())
+    failure = "cannot write " + (dir_ / file).string() + ": " + reason() +
+              " (rows flushed before are kept)";
+  throw OutputError(failure);
 }
 
 void RunWriter::write_step(const engine::Simulation& sim) {
@@ -172,13 +173,20 @@ void RunWriter::flush() {
                                                           {&events_, "events.csv"},
                                                           {&triggers_, "triggers.csv"},
                                                           {&frames_, "frames.xyz"}};
+  // Every file is flushed even when one fails (a failed file's rows are lost, not the others').
+  std::string failure;
   for (const auto& [stream, name] : files) {
     if (!stream->is_open()) continue;
-    check(*stream, name);  // failed earlier: errno still says why
-    errno = 0;
-    stream->flush();
-    check(*stream, name);
+    try {
+      check(*stream, name);  // failed earlier: its first reason is kept
+      errno = 0;
+      stream->flush();
+      check(*stream, name);
+    } catch (const OutputError& error) {
+      if (failure.empty()) failure = error.what();
+    }
   }
+  if (!failure.empty()) throw OutputError(failure);
 }
 
 void RunWriter::finish(const engine::Simulation& sim, const std::string& status,
@@ -196,7 +204,9 @@ void RunWriter::finish(const engine::Simulation& sim, const std::string& status,
 
 void RunWriter::snapshot(const engine::Simulation& sim, const std::string& status,
                          const std::string& message, double wall_seconds) {
-  {
+  // run.json is written even when another file failed, and says so: the folder tells its state.
+  std::string failure;
+  try {
     std::ostringstream particles;
     particles << "id,x0,y0,x,y,vx,vy,mass,water,status,saturation,pore_pressure_ratio\n";
     const auto& p = sim.particles();
@@ -204,16 +214,18 @@ void RunWriter::snapshot(const engine::Simulation& sim, const std::string& statu
       put_row(particles, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.dry_mass[i],
               p.water[i], status_name(p.status[i]), sim.saturation_at(i), p.pore_pressure_ratio[i]);
     write_whole(dir_ / "particles.csv", particles.str());
-  }
-  // run.json is written even when a CSV file failed, and says so: the folder tells its state.
-  std::string failure;
-  try {
-    flush();
   } catch (const OutputError& error) {
     failure = error.what();
   }
-  write_run_json(sim, status, failure.empty() ? message : message.empty() ? failure : message + "; " + failure,
-                 wall_seconds);
+  try {
+    flush();
+  } catch (const OutputError& error) {
+    if (failure.empty()) failure = error.what();
+  }
+  const std::string said = failure.empty()   ? message
+                           : message.empty() ? failure
+                                             : message + "; " + failure;
+  write_run_json(sim, status, said, wall_seconds);
   if (!failure.empty()) throw OutputError(failure);
 }
 

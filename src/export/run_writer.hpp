@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -76,7 +77,7 @@ class RunWriter {
   std::int64_t last_triggered_ = 0;
   double next_frame_ = 0;
   std::int64_t last_flush_ns_ = 0;
-  std::string failure_;  // the last file that failed, with its reason
+  std::map<std::string, std::string> failures_;  // file -> its first write failure
 };
 
 }  // namespace rainslide::exporter
