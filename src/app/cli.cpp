@@ -15,33 +15,39 @@ namespace {
 
 // Each option is checked as --set checks a parameter: a bad value ends the parse with the
 // option, the value and the rule (exit 2), rather than running with a wrapped or ignored value.
-const CLI::Validator kFinitePositive(
-    [](std::string& text) -> std::string {
-      char* end = nullptr;
-      const double value = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
-      if (!(value > 0) || !std::isfinite(value))
-        return "'" + text + "' must be a finite number > 0";
-      return {};
-    },
-    "NUMBER > 0");
+CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
+        if (!(value > 0) || !std::isfinite(value))
+          return "'" + text + "' must be a finite number > 0";
+        return {};
+      },
+      "NUMBER > 0");
+}
 
-const CLI::Validator kPositiveInteger(
-    [](std::string& text) -> std::string {
-      int value = 0;
-      const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-      if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
-          value < 1)
-        return "'" + text + "' must be a whole number in [1, 2147483647]";
-      return {};
-    },
-    "INTEGER >= 1");
+CLI::Validator positive_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        int value = 0;
+        const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size() ||
+            value < 1)
+          return "'" + text + "' must be a whole number in [1, 2147483647]";
+        return {};
+      },
+      "INTEGER >= 1");
+}
 
-const CLI::Validator kNotEmpty(
-    [](std::string& text) -> std::string {
-      return text.empty() ? "must not be empty (leave the option out for the default)" : "";
-    },
-    "PATH");
+CLI::Validator not_empty() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "must not be empty (leave the option out for the default)" : "";
+      },
+      "PATH");
+}
 
 // A seed is a 64-bit unsigned integer, written in decimal: "-1" is refused, not wrapped.
 std::uint64_t parse_seed(const std::string& text) {
@@ -60,9 +66,9 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
                  "preset (default, sim1, sim1b, sim2, sim3) or a scenario file (.lua)")
       ->capture_default_str();
   app.add_option("--until,-t", run.until, "horizon on the rain clock [time] (default: the scenario's)")
-      ->check(kFinitePositive);
+      ->check(finite_positive());
   app.add_option("--out,-o", run.out_dir, "output folder (default: runs/<scenario>)")
-      ->check(kNotEmpty);
+      ->check(not_empty());
   app.add_option("--seed,-s", seed_text, "random seed (overrides the scenario's)")
       ->type_name("UINT64");
   app.add_option("--reading,-r", run.reading,
@@ -73,12 +79,12 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
       ->type_name("KEY=VALUE");
   app.add_option("--frames", run.frame_interval,
                  "write extended-XYZ frames to frames.xyz every this much rain time")
-      ->check(kFinitePositive);
+      ->check(finite_positive());
   app.add_option("--from", run.initial_frames, "start from the last frame of an .xyz file")
-      ->check(kNotEmpty & CLI::ExistingFile);
+      ->check(not_empty() & CLI::ExistingFile);
   app.add_option("--quiet-stride", run.quiet_stride,
                  "timeseries row every this many steps without motion (1: every step)")
-      ->check(kPositiveInteger)
+      ->check(positive_integer())
       ->capture_default_str();
 }
 
@@ -127,7 +133,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   plot->add_option("--label", request.plot_labels, "legend label per folder (repeatable)");
   plot->add_option("--out,-o", request.plot_out,
                    "where to write (default DIR/plots; several folders: FIRST/comparison)")
-      ->check(kNotEmpty);
+      ->check(not_empty());
   plot->add_flag("--log-energy", request.plot_log_energy,
                  "kinetic energy on a log axis (energy, compare_energy)");
   plot->add_option("--clock", request.plot_clock,

@@ -37,8 +37,10 @@ std::string escape_controls(std::string_view text) {
   for (std::size_t k = 0; k < text.size();) {
     const auto byte = static_cast<unsigned char>(text[k]);
     if (byte < 0x80) {
-      if ((byte < 0x20 && byte != '\n' && byte != '\t') || byte == 0x7f) put_escaped(out, byte);
-      else out += text[k];
+      if ((byte < 0x20 && byte != '\n' && byte != '\t') || byte == 0x7f)
+        put_escaped(out, byte);
+      else
+        out += text[k];
       ++k;
       continue;
     }
@@ -48,7 +50,8 @@ std::string escape_controls(std::string_view text) {
     const bool c1 = length == 2 && byte == 0xc2 && static_cast<unsigned char>(text[k + 1]) <= 0x9f;
     if (length == 0 || c1) {
       const std::size_t bytes = length == 0 ? 1 : length;
-      for (std::size_t j = 0; j < bytes; ++j) put_escaped(out, static_cast<unsigned char>(text[k + j]));
+      for (std::size_t j = 0; j < bytes; ++j)
+        put_escaped(out, static_cast<unsigned char>(text[k + j]));
       k += bytes;
     } else {
       out.append(text.substr(k, length));

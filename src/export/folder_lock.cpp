@@ -17,8 +17,7 @@ namespace rainslide::exporter {
 FolderLock::FolderLock(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / ".lock";
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw OutputError("cannot open " + file.string() + ": " + std::strerror(errno));
+  if (fd_ < 0) throw OutputError("cannot open " + file.string() + ": " + std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     char pid[32] = {};

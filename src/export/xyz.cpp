@@ -124,7 +124,8 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
   // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
   // whole one before it, with a warning; anywhere else, or with no whole frame, it is an error.
   auto torn = [&](const std::string& why) {
-    if (last.empty() || !in.eof()) fail(why);
+    if (!in.eof()) fail(why);
+    if (last.empty()) fail(why + " (the file ends mid-frame, as a run killed mid-write leaves it)");
     if (warnings)
       warnings->push_back(where() + why + ": the last frame is incomplete; starting from the "
                                           "frame before it");
