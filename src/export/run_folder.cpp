@@ -255,7 +255,13 @@ RunData read_run_folder(const fs::path& folder) {
     ++found;
   };
   const fs::path json = folder / "run.json";
-  if (fs::exists(json, ec)) {
+  if (fs::exists(json, ec) && fs::is_regular_file(json, ec) && fs::file_size(json, ec) == 0) {
+    // What a writer that truncated it before writing left (older versions, on any failure):
+    // the data files still plot.
+    run.notes.push_back("run.json in " + folder.string() +
+                        " is empty (its run stopped while writing it): scenario, seed and "
+                        "version unknown");
+  } else if (fs::exists(json, ec)) {
     run.info = read_run_json(json);
     ++found;
   } else {

@@ -170,3 +170,22 @@ TEST_CASE("a run folder has one writer at a time; a finished run lets it go", "[
   exporter::FolderLock lock(dir);
   CHECK(lock.held());
 }
+
+TEST_CASE("an empty run.json (left by a writer that truncated it first) is a note, not a refusal",
+          "[export][faults]") {
+  const auto dir = test::scratch_dir("empty-json");
+  engine::Simulation sim(tiny_slope());
+  {
+    exporter::RunWriter writer(dir, config(), sim);
+    writer.finish(sim, "completed", "", 0);
+  }
+  test::write_text(dir / "run.json", "");
+  const auto run = exporter::read_run_folder(dir);
+  CHECK_FALSE(run.info.has_value());
+  CHECK(run.particles.size() == 16);
+  CHECK(std::any_of(run.notes.begin(), run.notes.end(), [](const std::string& note) {
+    return note.find("run.json") != std::string::npos && note.find("is empty") != std::string::npos;
+  }));
+  test::write_text(dir / "run.json", "{\"status\": ");  // torn JSON is still an error
+  CHECK_THROWS_WITH(exporter::read_run_folder(dir), Contains("run.json"));
+}
