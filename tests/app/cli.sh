@@ -108,6 +108,11 @@ expect 3 'utf.lua:3: bad bytes \\xff\\xfe here' -- "$bin" run utf.lua --until 1 
 grep -q "bad bytes $(printf '\357\277\275\357\277\275') here" utf/run.json ||
   { echo "FAIL: run.json message not sanitised"; failures=$((failures + 1)); }
 expect 0 "files written to utf/plots" -- "$bin" plot utf
+odd=$(printf 'sc\377n.lua')
+printf 'scenario { name = "p" }\nset { grid_nx = 4, grid_ny = 4 }\n' > "$odd"
+expect 0 "" -- "$bin" run "$odd" --until 0.5 --out odd -q
+grep -q "\"scenario\": \"sc$(printf '\357\277\275')n.lua\"" odd/run.json ||
+  { echo "FAIL: a scenario path with byte 0xff: run.json"; failures=$((failures + 1)); }
 # A run killed mid-write: the torn last line of events.csv is dropped, the folder still plots.
 expect 0 "" -- "$bin" run sim1 --until 1 --out torn $small -q
 printf '1,2.5,3' >> torn/events.csv
