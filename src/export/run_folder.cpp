@@ -248,12 +248,20 @@ RunData read_run_folder(const fs::path& folder) {
       run.notes.push_back(std::string(name) + " not found in " + folder.string());
       return;
     }
-    out = reader(CsvTable::read(file));
+    const CsvTable table = CsvTable::read(file);
+    out = reader(table);
+    run.notes.insert(run.notes.end(), table.warnings().begin(), table.warnings().end());
     has = true;
     ++found;
   };
   const fs::path json = folder / "run.json";
-  if (fs::exists(json, ec)) {
+  if (fs::exists(json, ec) && fs::is_regular_file(json, ec) && fs::file_size(json, ec) == 0) {
+    // What a writer that truncated it before writing left (older versions, on any failure):
+    // the data files still plot.
+    run.notes.push_back("run.json in " + folder.string() +
+                        " is empty (its run stopped while writing it): scenario, seed and "
+                        "version unknown");
+  } else if (fs::exists(json, ec)) {
     run.info = read_run_json(json);
     ++found;
   } else {
@@ -267,7 +275,9 @@ RunData read_run_folder(const fs::path& folder) {
   // trigger_vs_slope.csv only comes from the Fig. 3b scenario: its absence is not worth a note.
   const fs::path tvs = folder / "trigger_vs_slope.csv";
   if (fs::exists(tvs, ec)) {
-    run.trigger_vs_slope = read_trigger_vs_slope(CsvTable::read(tvs));
+    const CsvTable table = CsvTable::read(tvs);
+    run.trigger_vs_slope = read_trigger_vs_slope(table);
+    run.notes.insert(run.notes.end(), table.warnings().begin(), table.warnings().end());
     run.has_trigger_vs_slope = true;
     ++found;
   }

@@ -3,6 +3,7 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -107,9 +108,10 @@ PropertyColumns parse_properties(const std::string& comment) {
 
 }  // namespace
 
-engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass) {
+engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
+                                      std::vector<std::string>* warnings) {
   std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
   struct Row {
     double x, y, vx, vy, mass, water, pore_pressure_ratio;
     bool moving;
@@ -117,10 +119,19 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
   std::vector<Row> last;
   std::string line;
   long line_number = 0;
-  auto fail = [&](const std::string& why) {
-    throw std::runtime_error(file.string() + ":" + std::to_string(line_number) + ": " + why);
+  auto where = [&] { return file.string() + ":" + std::to_string(line_number) + ": "; };
+  auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
+  // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
+  // whole one before it, with a warning; anywhere else, or with no whole frame, it is an error.
+  auto torn = [&](const std::string& why) {
+    if (!in.eof()) fail(why);
+    if (last.empty()) fail(why + " (the file ends mid-frame, as a run killed mid-write leaves it)");
+    if (warnings)
+      warnings->push_back(where() + why + ": the last frame is incomplete; starting from the "
+                                          "frame before it");
   };
-  while (std::getline(in, line)) {
+  bool complete = true;
+  while (complete && std::getline(in, line)) {
     ++line_number;
     if (line.empty()) continue;
     long count = 0;
@@ -130,7 +141,16 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       fail("expected the particle count of a frame");
     }
     if (count < 0) fail("negative particle count");
-    if (!std::getline(in, line)) fail("missing comment line");
+    // Before anything is reserved: a count line is the file's word, not a size to trust.
+    try {
+      engine::check_particle_count(count, "the frame's particle count");
+    } catch (const std::invalid_argument& e) {
+      fail(e.what());
+    }
+    if (!std::getline(in, line)) {
+      torn("missing comment line");
+      break;
+    }
     ++line_number;
     // Properties by name, so files with more (or fewer) of them read as well; what a frame does
     // not carry takes its default (mass: default_mass; water, r_u, velocity: 0; resting).
@@ -151,7 +171,13 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
     frame.reserve(static_cast<std::size_t>(count));
     std::vector<std::string> fields;
     for (long k = 0; k < count; ++k) {
-      if (!std::getline(in, line)) fail("frame ends early");
+      // A line without its '\n' at the end of the file was cut mid-write.
+      if (!std::getline(in, line) || in.eof()) {
+        line_number += in.eof() && !line.empty();
+        torn("frame ends early");
+        complete = false;
+        break;
+      }
       ++line_number;
       std::istringstream words(line);
       fields.clear();
@@ -169,6 +195,8 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
         const auto result = std::from_chars(f.data(), f.data() + f.size(), v);
         if (result.ec != std::errc() || result.ptr != f.data() + f.size())
           fail("malformed particle line: '" + f + "' is not a number");
+        if (!std::isfinite(v))
+          throw engine::NumericalError(where() + "'" + f + "' is not a finite number");
         return v;
       };
       Row r{};
@@ -182,9 +210,9 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       r.moving = real(moving, 0, 0) != 0;
       frame.push_back(r);
     }
-    last = std::move(frame);
+    if (complete) last = std::move(frame);
   }
-  if (last.empty()) throw std::runtime_error(file.string() + ": no frame with particles");
+  if (last.empty()) throw std::invalid_argument(file.string() + ": no frame with particles");
   engine::Particles particles;
   particles.resize(static_cast<int>(last.size()));
   for (std::size_t k = 0; k < last.size(); ++k) {
