@@ -136,6 +136,11 @@ int l_load(lua_State* L) {
   const char* mode = luaL_optstring(L, 3, "t");
   if (std::strcmp(mode, "t") != 0)
     return luaL_error(L, "load: only text chunks (mode \"t\") are allowed in scenarios");
+  // A reader function would run inside the parser's own protected call, where the budget's
+  // error and "not enough memory" come back as nil, msg: a loop in it could never be stopped.
+  if (lua_type(L, 1) != LUA_TSTRING)
+    return luaL_error(L, "load: only a string chunk is allowed in scenarios (not a %s: a reader "
+                      "function would run outside the instruction budget)", luaL_typename(L, 1));
   const bool named = !lua_isnoneornil(L, 2);
   lua_pushvalue(L, lua_upvalueindex(1));  // the real load
   lua_pushvalue(L, 1);
@@ -150,6 +155,72 @@ int l_load(lua_State* L) {
     lua_rawgeti(L, LUA_REGISTRYINDEX, c.env_ref);
   lua_call(L, 4, 2);
   return 2;
+}
+
+// string.rep with the result's size checked first: Lua's own loops n times even when the result
+// is empty (string.rep("", 1 << 62) would never return), outside the instruction budget.
+int l_rep(lua_State* L) {
+  std::size_t length = 0, separator = 0;
+  luaL_checklstring(L, 1, &length);
+  const lua_Integer n = luaL_checkinteger(L, 2);
+  luaL_optlstring(L, 3, "", &separator);
+  if (n <= 0 || (length == 0 && (separator == 0 || n == 1))) {
+    lua_pushliteral(L, "");
+    return 1;
+  }
+  const double bytes = static_cast<double>(n) * static_cast<double>(length) +
+                       static_cast<double>(n - 1) * static_cast<double>(separator);
+  const double cap = static_cast<double>(context(L).options.memory_limit);
+  if (bytes > cap) {  // as if the allocation had failed: the memory cap's error, which no pcall keeps
+    lua_pushliteral(L, "not enough memory");
+    return lua_error(L);
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+// table.move with its element count bounded: the copy loop runs in C, outside the budget.
+constexpr lua_Integer kMaxMove = 1 << 22;
+int l_move(lua_State* L) {
+  const lua_Integer first = luaL_checkinteger(L, 2), last = luaL_checkinteger(L, 3);
+  // The span in unsigned arithmetic: last - first may not fit a lua_Integer.
+  const lua_Unsigned span = static_cast<lua_Unsigned>(last) - static_cast<lua_Unsigned>(first);
+  if (last >= first && span >= static_cast<lua_Unsigned>(kMaxMove)) {
+    char text[128];
+    std::snprintf(text, sizeof text, "table.move: %.0f elements to move, at most %lld in a scenario",
+                  static_cast<double>(span) + 1, static_cast<long long>(kMaxMove));
+    return luaL_error(L, "%s", text);
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+// setmetatable without finalizers: Lua runs __gc with hooks off, so the budget cannot stop one
+// (and one that loops would hang the interpreter's close, after the run).
+int l_setmetatable(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool finalizer = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (finalizer)
+      return luaL_error(L, "setmetatable: __gc finalizers are not allowed in scenarios (they "
+                        "run outside the instruction budget)");
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 1);
+  return 1;
+}
+
+// Replaces table[name] (at idx) with `wrapper` closing over the original.
+void wrap_field(lua_State* L, int idx, const char* name, lua_CFunction wrapper) {
+  lua_getfield(L, idx, name);
+  lua_pushcclosure(L, wrapper, 1);
+  lua_setfield(L, idx, name);
 }
 
 int l_collectgarbage(lua_State* L) {
@@ -282,6 +353,7 @@ int l_setup(lua_State* L) {
   lua_getfield(L, g, "load");
   lua_pushcclosure(L, l_load, 1);
   lua_setfield(L, base, "load");
+  wrap_field(L, base, "setmetatable", l_setmetatable);
   lua_pushcfunction(L, l_collectgarbage);
   lua_setfield(L, base, "collectgarbage");
   lua_pushcfunction(L, l_require);
@@ -292,15 +364,17 @@ int l_setup(lua_State* L) {
   luaL_requiref(L, LUA_STRLIBNAME, luaopen_string, 0);
   lua_pushnil(L);
   lua_setfield(L, -2, "dump");
+  wrap_field(L, lua_gettop(L), "rep", l_rep);  // the strings' methods: ("x"):rep(n)
   lua_pop(L, 1);
   lua_pushliteral(L, "");
   lua_getmetatable(L, -1);
   lua_pushliteral(L, "locked");
   lua_setfield(L, -2, "__metatable");
   lua_pop(L, 2);
-  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});
+  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});  // rep: wrapped above
   lua_setfield(L, base, "string");
   push_library_copy(L, LUA_TABLIBNAME, luaopen_table, {});
+  wrap_field(L, lua_gettop(L), "move", l_move);
   lua_setfield(L, base, "table");
   push_library_copy(L, LUA_MATHLIBNAME, luaopen_math, {});
   lua_pushcfunction(L, l_random);

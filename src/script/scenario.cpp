@@ -97,10 +97,13 @@ void run_timers(Context& c) {
     const int ref = timer.ref;
     const Site site = timer.site;
     if (timer.interval > 0) {
-      // Next multiple of the interval after now (one call per step at most).
+      // Next multiple of the interval after now (one call per step at most). An interval
+      // shorter than a step counts as one step, so this catch-up loop stays short:
+      // every(1e-300, fn) runs fn once a step, as it would anyway.
+      const double interval = std::max(timer.interval, c.sim->params().dt);
       do {
         ++timer.count;
-        timer.next = timer.start + static_cast<double>(timer.count + 1) * timer.interval;
+        timer.next = timer.start + static_cast<double>(timer.count + 1) * interval;
       } while (reached(c, timer.clock, timer.next));
     } else {
       timer.done = true;  // consumed before it runs: an error does not repeat it

@@ -38,16 +38,23 @@ inline const char* kind_name(LogEntry::Kind kind) {
 // A bounded log whose lines keep their sequence number (0 for the first line ever pushed)
 // when old ones are dropped: a reader that remembers the next number it wants never skips
 // nor repeats a line, however many were dropped in between.
+// It keeps at most `limit` lines and about `byte_limit` bytes of text (the newest line always),
+// so a script that says a great deal cannot grow it beyond its bound.
 class LogBuffer {
  public:
-  explicit LogBuffer(std::size_t limit) : limit_(limit > 0 ? limit : 1) {}
+  explicit LogBuffer(std::size_t limit, std::size_t byte_limit = 16u << 20)
+      : limit_(limit > 0 ? limit : 1), byte_limit_(byte_limit) {}
   void push(LogEntry line) {
-    if (lines_.size() >= limit_) {
+    bytes_ += line.text.size();
+    lines_.push_back(std::move(line));
+    while (lines_.size() > 1 && (lines_.size() > limit_ || bytes_ > byte_limit_)) {
+      bytes_ -= lines_.front().text.size();
       lines_.pop_front();
       ++first_;
     }
-    lines_.push_back(std::move(line));
   }
+  // [bytes] of text held now.
+  [[nodiscard]] std::size_t bytes() const { return bytes_; }
   // The sequence number of the oldest line kept, and one past the newest.
   [[nodiscard]] std::size_t first() const { return first_; }
   [[nodiscard]] std::size_t end() const { return first_ + lines_.size(); }
@@ -61,6 +68,8 @@ class LogBuffer {
   std::deque<LogEntry> lines_;
   std::size_t first_ = 0;
   std::size_t limit_;
+  std::size_t byte_limit_;
+  std::size_t bytes_ = 0;
 };
 
 }  // namespace rainslide::tui

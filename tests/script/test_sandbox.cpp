@@ -181,3 +181,38 @@ TEST_CASE("string metatable and pattern functions stay usable") {
   CHECK(top_level_error("assert(('abc'):upper() == 'ABC' and ('a,b'):find(',') == 2)").empty());
   CHECK(top_level_error("assert(utf8.len('h\\u{e9}') == 2 and table.concat({1, 2}, '-') == '1-2')").empty());
 }
+
+TEST_CASE("long C calls the budget cannot reach are bounded or refused") {
+  // string.rep loops n times even for an empty result; a result past the memory cap is the cap's
+  // error before it is built (pcall cannot keep it), as a method call too.
+  CHECK(top_level_error("assert(string.rep('', 1 << 62) == '' and (''):rep(1 << 62) == '')").empty());
+  CHECK(top_level_error("assert(string.rep('ab', 3, ',') == 'ab,ab,ab' and ('x'):rep(3) == 'xxx')").empty());
+  CHECK(top_level_error("assert(string.rep('', 3, '-') == '--')").empty());
+  CHECK(top_level_error("local s = ('x'):rep(1 << 40)").find("memory limit of") != std::string::npos);
+  CHECK(top_level_error("local ok = pcall(string.rep, '', 1 << 40, 'ab')").find("memory limit of") !=
+        std::string::npos);
+  // table.move copies in C: a count beyond its bound is refused, a normal move works.
+  CHECK(top_level_error("table.move({}, 1, 1e15, 2)").find("table.move: 1000000000000000 elements to move, at most 4194304") !=
+        std::string::npos);
+  CHECK(top_level_error("table.move({}, math.mininteger, math.maxinteger, 1)").find("table.move:") !=
+        std::string::npos);
+  CHECK(top_level_error("local t = table.move({1, 2, 3}, 1, 3, 2); assert(t[4] == 3 and t[2] == 1)").empty());
+  // Finalizers run with hooks off: refused; other metatables work.
+  CHECK(top_level_error("setmetatable({}, { __gc = function() while true do end end })")
+            .find("setmetatable: __gc finalizers are not allowed") != std::string::npos);
+  CHECK(top_level_error("local t = setmetatable({}, { __index = function() return 7 end }); assert(t.x == 7)").empty());
+  // load(reader): the reader would run where the budget's error is swallowed.
+  CHECK(top_level_error("load(function() while true do end end)").find("load: only a string chunk") !=
+        std::string::npos);
+  CHECK(top_level_error("assert(load('return 1 + 1')() == 2)").empty());
+}
+
+TEST_CASE("every() with an interval shorter than a step runs once a step and returns") {
+  Run run(std::string(kSmall) + R"(
+n = 0
+every(1e-300, function() n = n + 1 end)
+every(1e-12, function() end)
+)");
+  run.steps(10);
+  CHECK(run.line("n") == "10");
+}

@@ -1,6 +1,7 @@
 // Input handling on the UI state, without a terminal or a runner.
 #include <catch2/catch.hpp>
 
+#include "tui/log.hpp"
 #include "tui/map.hpp"
 #include "tui/panels.hpp"
 #include "tui/ui_state.hpp"
@@ -225,4 +226,21 @@ TEST_CASE("rain intensity and slope keys ask the live loop", "[ui]") {
   CHECK(press(ui, 'i', s, l).request == Request::kRainDown);
   CHECK(press(ui, 'A', s, l).request == Request::kSlopeUp);
   CHECK(press(ui, 'a', s, l).request == Request::kSlopeDown);
+}
+
+TEST_CASE("the log is bounded in lines and in bytes, and its numbers survive the trim", "[log]") {
+  LogBuffer by_lines(3);
+  for (int k = 0; k < 10; ++k) by_lines.push({LogEntry::Kind::kInfo, 0, std::to_string(k)});
+  CHECK(by_lines.size() == 3);
+  CHECK(by_lines.first() == 7);
+  CHECK(by_lines.at(9).text == "9");
+  LogBuffer by_bytes(1000, 10 * 4096);
+  const std::string big(4096, 'x');
+  for (int k = 0; k < 1000; ++k) by_bytes.push({LogEntry::Kind::kScript, 0, big});
+  CHECK(by_bytes.bytes() <= 10 * 4096);
+  CHECK(by_bytes.size() == 10);
+  CHECK(by_bytes.end() == 1000);
+  LogBuffer one(1000, 10);  // a line longer than the bound is still kept, alone
+  one.push({LogEntry::Kind::kInfo, 0, std::string(100, 'y')});
+  CHECK(one.size() == 1);
 }
