@@ -9,6 +9,7 @@
 #include "app/live.hpp"
 #include "app/terminal_text.hpp"
 #include "app/runner.hpp"
+#include "app/snapshot.hpp"
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
 #include "export/plots.hpp"
@@ -134,7 +135,13 @@ int main(int argc, char** argv) {
       request.run.scenario.compare(request.run.scenario.size() - 4, 4, ".lua") == 0)
     live.scenario_file = request.run.scenario;
   const app::RunOptions options = request.run;
-  live.make_runner = [options] { return std::make_unique<app::Runner>(options); };
+  // A reload is a new run: it writes a folder of its own next to the first (DIR.2, DIR.3 ...,
+  // as a rewind does), so no run's files overwrite another's.
+  live.make_runner = [options] {
+    app::RunOptions fresh = options;
+    if (!fresh.out_dir.empty()) fresh.out_dir = app::next_free_folder(options.out_dir);
+    return std::make_unique<app::Runner>(fresh);
+  };
   // Quitting the view is a normal end, whatever the run's state (errors were shown on screen).
   return app::run_live(*runner, live);
 }

@@ -150,6 +150,7 @@ Lesson& current_lesson(lua_State* L, Context& c, const char* what) {
 int l_wait_until(lua_State* L) {
   const double time = luaL_checknumber(L, 1);
   const Clock clock = check_clock(L, 2);
+  luaL_argcheck(L, time == time, 1, "time is not a number (NaN): the lesson would never resume");
   Context& c = context(L);
   Lesson& lesson = current_lesson(L, c, "wait_until");
   lesson.wait = Wait::kTime;

@@ -353,6 +353,14 @@ step_b=$(value 'step')
 screen | grep -Eq 'e2e_lesson.*RUNNING' || fail "the run is not running after a failed reload"
 [[ $step_b != "$step_a" ]] || fail "the old run stopped stepping after a failed reload (step $step_a)"
 pass "a reload that does not parse names file:line and the old run goes on"
+# Saving it fixed reloads it into a folder of its own; the first run's folder stays as it was.
+sleep 1.1
+printf 'scenario { name = "e2e_lesson", horizon = 3000 }\nat(5000, function() say("never") end)\n' >"$WORK/lesson.lua"
+wait_for 'reloaded e2e_lesson' 5
+for ((i = 0; i < 40; i++)); do [[ -f $WORK/out_lesson.2/timeseries.csv ]] && break; sleep 0.05; done
+[[ -f $WORK/out_lesson.2/timeseries.csv ]] || fail "the reloaded run writes no $WORK/out_lesson.2"
+grep -q '"status": "interrupted"' "$WORK/out_lesson/run.json" || fail "the first run's run.json was not finished"
+pass "a reload that loads writes a new folder (out_lesson.2), the first run's folder is finished"
 
 # The log scrolls back and returns to live.
 tm send-keys -t "$T" Space

@@ -92,6 +92,11 @@ TEST_CASE("misused API calls explain themselves") {
         "scenarios/x.lua:2: state has no field 'kinetic_enrgy' (did you mean 'kinetic_energy'?)");
   const ScriptError e3 = run_error(std::string(kSmall) + "on_start(function() particle(16) end)");
   CHECK(std::string(e3.what()) == "scenarios/x.lua:2: particle(16): ids run from 0 to 15");
+  // A lesson waiting for NaN would never resume: refused at its line.
+  const ScriptError e4 = run_error(std::string(kSmall) + "lesson(function()\n  wait_until(0/0)\nend)");
+  CHECK(std::string(e4.what()) ==
+        "scenarios/x.lua:3: bad argument #1 to 'wait_until' (time is not a number (NaN): the lesson "
+        "would never resume)");
 }
 
 TEST_CASE("error() with a table or without position still gets a location") {
