@@ -296,6 +296,17 @@ void Runner::apply(const engine::Command& command) {
   }
 }
 
+void Runner::replay(const JournalEntry& entry) {
+  if (const auto* line = std::get_if<LuaLine>(&entry.what)) run_lua(line->code);
+  else if (const auto* side = std::get_if<BranchSide>(&entry.what)) take_branch_side(side->ordinal);
+  else apply(std::get<engine::Command>(entry.what));
+}
+
+void Runner::take_branch_side(int ordinal) {
+  journal_.push_back({simulation_->observables().step, BranchSide{ordinal}});
+  scenario_->take_branch_side(ordinal);
+}
+
 void Runner::run_lua(const std::string& code) {
   journal_.push_back({simulation_->observables().step, LuaLine{code}});
   try {
@@ -398,8 +409,7 @@ std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progr
   };
   for (const JournalEntry& entry : snapshot.journal) {
     step_to(entry.step);
-    if (const auto* line = std::get_if<LuaLine>(&entry.what)) fresh->run_lua(line->code);
-    else fresh->apply(std::get<engine::Command>(entry.what));
+    fresh->replay(entry);
   }
   step_to(snapshot.step);
   if (snapshot.simulation) {

@@ -83,6 +83,10 @@ class Runner {
   // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines
   // (and a pause request with script_errors_pause); the run goes on either way.
   void run_lua(const std::string& code);
+  // Applies one journal entry as it was first applied (apply, run_lua or take_branch_side).
+  void replay(const JournalEntry& entry);
+  // From now on this run is the branch side of the scenario's ordinal-th branch(fn) call.
+  void take_branch_side(int ordinal);
   // Adds a line to the log (and to DIR/log.txt when there is an output folder).
   void log(LogLine::Kind kind, std::string text);
   void finish(RunStatus status);  // flush everything, write run.json; idempotent

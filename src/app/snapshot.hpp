@@ -19,9 +19,14 @@ namespace rainslide::app {
 struct LuaLine {
   std::string code;
 };
+// From here on the run is the branch side of the scenario's ordinal-th branch(fn) call (1, 2,
+// ...): that call runs fn instead of asking for a fork. A fork's new lane starts with it.
+struct BranchSide {
+  int ordinal = 0;
+};
 struct JournalEntry {
   std::int64_t step = 0;
-  std::variant<engine::Command, LuaLine> what;
+  std::variant<engine::Command, LuaLine, BranchSide> what;
 };
 using Journal = std::vector<JournalEntry>;
 

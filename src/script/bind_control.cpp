@@ -21,6 +21,33 @@ int l_next_avalanche(lua_State* L) {
   return 0;
 }
 
+// branch(fn [, label]): forks the run into two lanes that differ by fn. This run goes on as it
+// is and asks the app for a new lane; that lane replays the run to here and, being the branch
+// side of this call (the calls are numbered in order, so both lanes count alike), runs fn.
+// Returns true where fn ran, false where the fork was asked for.
+int l_branch(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TFUNCTION);
+  const char* label = luaL_optstring(L, 2, "");
+  Context& c = context(L);
+  require_simulation(L, c, "branch()");
+  const int ordinal = ++c.branch_calls;
+  if (std::find(c.branch_sides.begin(), c.branch_sides.end(), ordinal) != c.branch_sides.end()) {
+    lua_pushvalue(L, 1);
+    lua_call(L, 0, 0);
+    lua_pushboolean(L, 1);
+    return 1;
+  }
+  if (c.pending.fork == 0) {
+    if (!guarded(c, [&] {
+          c.pending.fork = ordinal;
+          c.pending.fork_label = label;
+        }))
+      return raise(L, c);
+  }
+  lua_pushboolean(L, 0);
+  return 1;
+}
+
 int l_stop(lua_State* L) {
   context(L).pending.stop = true;
   return 0;
@@ -188,7 +215,7 @@ void open_control_api(lua_State* L, int base) {
   static const luaL_Reg functions[] = {
       {"pause", l_pause},       {"stop", l_stop},       {"paint", l_paint},
       {"snapshot", l_snapshot}, {"restore", l_restore}, {"bookmarks", l_bookmarks},
-      {"next_avalanche", l_next_avalanche}, {nullptr, nullptr}};
+      {"next_avalanche", l_next_avalanche}, {"branch", l_branch}, {nullptr, nullptr}};
   lua_pushvalue(L, base);
   luaL_setfuncs(L, functions, 0);
   lua_pop(L, 1);

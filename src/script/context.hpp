@@ -134,6 +134,8 @@ struct Context {
   engine::Simulation* sim = nullptr;  // only during attach/after_step/run_line
   StepRequests pending;
   std::vector<BookmarkInfo> bookmarks;  // the app's, plus snapshot() calls not yet taken
+  int branch_calls = 0;                 // branch(fn) calls so far (their ordinals: 1, 2, ...)
+  std::vector<int> branch_sides;        // ordinals this run is the branch side of
   std::vector<Timer> timers;
   std::vector<Watch> watches;
   std::vector<Handler> on_start, on_step, on_event_start, on_event_end;

@@ -357,6 +357,8 @@ StepRequests Scenario::after_step(engine::Simulation& sim) {
   return take_requests(c);
 }
 
+void Scenario::take_branch_side(int ordinal) { context_->branch_sides.push_back(ordinal); }
+
 void Scenario::set_bookmarks(std::vector<BookmarkInfo> bookmarks) {
   context_->bookmarks = std::move(bookmarks);
 }

@@ -57,6 +57,8 @@ struct StepRequests {
   std::vector<std::string> snapshots; // snapshot(name): bookmarks to take after this call
   std::optional<std::string> restore; // restore(name): the last one asked for
   bool next_avalanche = false;        // next_avalanche(): run to the next event, watch it, pause
+  int fork = 0;                       // branch(fn): the ordinal of the first call asking to fork
+  std::string fork_label;             // its label (branch(fn, label)), or "" for none
 };
 
 // A bookmark as bookmarks() lists it (the app keeps the snapshots themselves).
@@ -121,6 +123,9 @@ class Scenario {
   StepRequests run_line(engine::Simulation& sim, const std::string& code);
   // The bookmarks the app holds, for bookmarks() and restore()'s check of the name.
   void set_bookmarks(std::vector<BookmarkInfo> bookmarks);
+  // From now on the ordinal-th branch(fn) call (1, 2, ...) runs fn instead of asking to fork:
+  // this run is the new lane of that fork.
+  void take_branch_side(int ordinal);
 
  private:
   explicit Scenario(std::unique_ptr<Context> context);
