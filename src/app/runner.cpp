@@ -118,6 +118,7 @@ Runner::Runner(RunOptions options, bool replaying)
   } catch (const script::ScriptError& error) {
     script_error(error);
   }
+  start_branch_calls_ = scenario_->branch_calls();
 }
 
 Runner::~Runner() {
@@ -216,6 +217,17 @@ void Runner::handle(const script::StepRequests& requests) {
     return;
   }
   if (requests.pause && pause_request_ == PauseRequest::kNone) pause_request_ = PauseRequest::kScript;
+  if (requests.fork > 0 && requests.fork <= start_branch_calls_) {
+    log(LogLine::Kind::kWarning, "branch() at the start of the run: the lanes would not differ "
+                                 "yet, so nothing forked (at(t, function() branch(...) end) forks at t)");
+  } else if (requests.fork > 0 && !fork_request_) {
+    const std::int64_t now = simulation_->observables().step;
+    fork_request_ = ForkRequest{requests.fork, requests.fork_label,
+                                line_running_ ? now : now - 1, journal_.size(),
+                                line_running_ ? std::optional<std::string>(*line_running_)
+                                              : std::nullopt};
+    if (line_running_) --fork_request_->journal_size;  // the line itself is the fork's
+  }
   for (const auto& name : requests.snapshots) {
     bookmark(name);
     log(LogLine::Kind::kInfo, "bookmark " + name + " at t = " +
@@ -309,6 +321,11 @@ void Runner::take_branch_side(int ordinal) {
 
 void Runner::run_lua(const std::string& code) {
   journal_.push_back({simulation_->observables().step, LuaLine{code}});
+  line_running_ = &code;
+  struct Clear {
+    const std::string*& line;
+    ~Clear() { line = nullptr; }
+  } clear{line_running_};
   try {
     handle(scenario_->run_line(*simulation_, code));
   } catch (const script::ScriptError& error) {
@@ -388,47 +405,97 @@ RunSnapshot Runner::snapshot(std::string name) const {
           std::make_shared<const engine::Simulation>(*simulation_)};
 }
 
-std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progress& progress,
-                                        std::int64_t target_step) const {
-  RunOptions options = options_;
-  if (!options.out_dir.empty()) options.out_dir = next_free_folder(options.out_dir);
-  std::unique_ptr<Runner> fresh(new Runner(std::move(options), true));
-  const std::int64_t target = std::max(target_step, snapshot.step);
+std::filesystem::path Runner::lane_folder(std::filesystem::path out_dir) const {
+  if (!out_dir.empty() || options_.out_dir.empty()) return out_dir;
+  return next_free_folder(options_.out_dir);
+}
+
+void Runner::step_replay_to(std::int64_t step, const Progress& progress, std::int64_t total) {
   constexpr std::int64_t kChunk = 200;  // steps between progress calls
-  const auto step_to = [&](std::int64_t step) {
-    for (;;) {
-      const std::int64_t done = fresh->simulation().observables().step;
-      if (done >= step) return;
-      if (progress && done % kChunk == 0) progress(done, target);
-      if (!fresh->step())
-        throw std::runtime_error("restore: the replayed run ended (" +
-                                 std::string(status_name(fresh->status())) + ") at step " +
-                                 std::to_string(fresh->simulation().observables().step) +
-                                 ", before step " + std::to_string(step));
-    }
-  };
-  for (const JournalEntry& entry : snapshot.journal) {
-    step_to(entry.step);
-    fresh->replay(entry);
+  for (;;) {
+    const std::int64_t done = simulation_->observables().step;
+    if (done >= step) return;
+    if (progress && done % kChunk == 0) progress(done, total);
+    if (!this->step())
+      throw std::runtime_error("restore: the replayed run ended (" + std::string(status_name(status_)) +
+                               ") at step " + std::to_string(simulation_->observables().step) +
+                               ", before step " + std::to_string(step));
   }
-  step_to(snapshot.step);
-  if (snapshot.simulation) {
-    const std::string difference = first_difference(fresh->simulation(), *snapshot.simulation);
+}
+
+std::unique_ptr<Runner> Runner::replay(std::filesystem::path out_dir, const Journal& journal,
+                                       std::size_t entries, std::int64_t step,
+                                       const engine::Simulation* check, const Progress& progress,
+                                       std::int64_t total) const {
+  RunOptions options = options_;
+  options.out_dir = std::move(out_dir);
+  std::unique_ptr<Runner> fresh(new Runner(std::move(options), true));
+  for (std::size_t k = 0; k < entries && k < journal.size(); ++k) {
+    fresh->step_replay_to(journal[k].step, progress, total);
+    fresh->replay(journal[k]);
+  }
+  fresh->step_replay_to(step, progress, total);
+  if (check) {
+    const std::string difference = first_difference(fresh->simulation(), *check);
     if (!difference.empty())
-      throw std::logic_error("internal error: the replay to step " + std::to_string(snapshot.step) +
+      throw std::logic_error("internal error: the replay to step " + std::to_string(step) +
                              " differs from the snapshot in " + difference +
                              " (state outside the journal changed the run; please report it)");
   }
-  step_to(target);
-  if (progress) progress(target, target);
-  fresh->replaying_ = false;
-  fresh->pause_request_ = PauseRequest::kNone;
-  fresh->restore_request_.reset();
-  fresh->next_avalanche_request_ = false;
-  fresh->bookmarks_ = bookmarks_;
-  fresh->accept_restore_ = accept_restore_;
-  fresh->publish_bookmarks();
   return fresh;
+}
+
+void Runner::end_replay(const Runner& from) {
+  replaying_ = false;
+  pause_request_ = PauseRequest::kNone;
+  restore_request_.reset();
+  fork_request_.reset();
+  next_avalanche_request_ = false;
+  bookmarks_ = from.bookmarks_;
+  accept_restore_ = from.accept_restore_;
+  publish_bookmarks();
+}
+
+std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progress& progress,
+                                        std::int64_t target_step) const {
+  const std::int64_t target = std::max(target_step, snapshot.step);
+  std::unique_ptr<Runner> fresh =
+      replay(lane_folder({}), snapshot.journal, snapshot.journal.size(), snapshot.step,
+             snapshot.simulation.get(), progress, target);
+  fresh->step_replay_to(target, progress, target);
+  if (progress) progress(target, target);
+  fresh->end_replay(*this);
+  return fresh;
+}
+
+std::optional<Runner::ForkRequest> Runner::take_fork_request() {
+  std::optional<ForkRequest> request = std::move(fork_request_);
+  fork_request_.reset();
+  return request;
+}
+
+std::unique_ptr<Runner> Runner::fork(const ForkRequest& request, const Progress& progress,
+                                     std::filesystem::path out_dir) const {
+  const std::int64_t now = simulation_->observables().step;
+  std::unique_ptr<Runner> lane = replay(lane_folder(std::move(out_dir)), journal_,
+                                        request.journal_size, request.step, nullptr, progress, now);
+  lane->end_replay(*this);
+  lane->take_branch_side(request.ordinal);
+  if (request.line) lane->run_lua(*request.line);  // its branch() call runs fn there
+  else lane->step();                               // so does the callback's, in this step
+  if (progress) progress(now, now);
+  return lane;
+}
+
+std::unique_ptr<Runner> Runner::fork(const engine::Command& command, const Progress& progress,
+                                     std::filesystem::path out_dir) const {
+  const std::int64_t now = simulation_->observables().step;
+  std::unique_ptr<Runner> lane = replay(lane_folder(std::move(out_dir)), journal_, journal_.size(),
+                                        now, simulation_.get(), progress, now);
+  if (progress) progress(now, now);
+  lane->end_replay(*this);
+  lane->apply(command);
+  return lane;
 }
 
 void Runner::bookmark(std::string name) {

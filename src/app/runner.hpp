@@ -153,8 +153,42 @@ class Runner {
   }
   [[nodiscard]] std::optional<std::string> take_restore_request();
 
+  // Branches (docs/architecture.md, "Branches"): a fork makes a second run, a lane, that
+  // replays this one to the fork's step and from there differs by one thing. The lanes then
+  // step in lockstep (one step each in turn, so on the same dynamics clock).
+  //
+  // A branch(fn) call that asked to fork: where it was, so the new lane can replay to there.
+  struct ForkRequest {
+    int ordinal = 0;                  // which branch() call of the run (1, 2, ...)
+    std::string label;                // branch(fn, label), or ""
+    std::int64_t step = 0;            // steps before the call: of its callback's step, or now
+    std::size_t journal_size = 0;     // journal entries before the call
+    std::optional<std::string> line;  // the ':' line the call was in (none: a callback)
+  };
+  [[nodiscard]] std::optional<ForkRequest> take_fork_request();
+  // The new lane of a fork: a fresh run writing to out_dir (empty: next_free_folder of this
+  // run's folder; none when this run writes none) that replays this run to the request's step
+  // and takes the branch side of its branch() call, where fn runs; it ends level with this run.
+  // The second form differs by a command applied now instead (the view's "rain stopped here"),
+  // and checks the replay against this run bit for bit first. Throws what restore() throws.
+  [[nodiscard]] std::unique_ptr<Runner> fork(const ForkRequest& request, const Progress& progress = {},
+                                             std::filesystem::path out_dir = {}) const;
+  [[nodiscard]] std::unique_ptr<Runner> fork(const engine::Command& command,
+                                             const Progress& progress = {},
+                                             std::filesystem::path out_dir = {}) const;
+
  private:
   Runner(RunOptions options, bool replaying);
+  // A fresh run (out_dir: empty for none) replaying the first `entries` of `journal` and
+  // stepping to `step`; checked against `check` bit for bit when given. Still replaying_: call
+  // end_replay() before stepping it on as a run of its own.
+  [[nodiscard]] std::unique_ptr<Runner> replay(std::filesystem::path out_dir, const Journal& journal,
+                                               std::size_t entries, std::int64_t step,
+                                               const engine::Simulation* check,
+                                               const Progress& progress, std::int64_t total) const;
+  void step_replay_to(std::int64_t step, const Progress& progress, std::int64_t total);
+  void end_replay(const Runner& from);
+  [[nodiscard]] std::filesystem::path lane_folder(std::filesystem::path out_dir) const;
   void publish_bookmarks();
   void handle(const script::StepRequests& requests);
   void script_error(const script::ScriptError& error);  // pauses or ends the run
@@ -192,6 +226,9 @@ class Runner {
   std::optional<std::string> restore_request_;
   bool next_avalanche_request_ = false;
   bool next_avalanche_refused_ = false;  // the headless note was given
+  std::optional<ForkRequest> fork_request_;
+  const std::string* line_running_ = nullptr;  // the ':' line run_lua is running
+  int start_branch_calls_ = 0;  // branch() calls made by the scenario's start (not forkable)
 };
 
 }  // namespace rainslide::app

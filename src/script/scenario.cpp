@@ -359,6 +359,8 @@ StepRequests Scenario::after_step(engine::Simulation& sim) {
 
 void Scenario::take_branch_side(int ordinal) { context_->branch_sides.push_back(ordinal); }
 
+int Scenario::branch_calls() const { return context_->branch_calls; }
+
 void Scenario::set_bookmarks(std::vector<BookmarkInfo> bookmarks) {
   context_->bookmarks = std::move(bookmarks);
 }

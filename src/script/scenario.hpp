@@ -126,6 +126,8 @@ class Scenario {
   // From now on the ordinal-th branch(fn) call (1, 2, ...) runs fn instead of asking to fork:
   // this run is the new lane of that fork.
   void take_branch_side(int ordinal);
+  // branch(fn) calls so far.
+  [[nodiscard]] int branch_calls() const;
 
  private:
   explicit Scenario(std::unique_ptr<Context> context);

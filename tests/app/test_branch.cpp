@@ -1,0 +1,164 @@
+// Branches: the new lane of a fork writes, byte for byte, what a run that made its one change
+// from the start writes; the lane that goes on writes what a run without branch() writes.
+#include <catch2/catch.hpp>
+#include <fstream>
+#include <sstream>
+
+#include "app/runner.hpp"
+
+using namespace rainslide;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("rainslide_test_branch_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  REQUIRE(in);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void require_same_data(const std::filesystem::path& a, const std::filesystem::path& b) {
+  for (const char* file : {"timeseries.csv", "events.csv", "triggers.csv", "particles.csv"}) {
+    INFO(a.filename().string() << " vs " << b.filename().string() << ": " << file);
+    CHECK(read(a / file) == read(b / file));
+  }
+}
+
+// Lua state that decides the run (a counter and math.random), then `extra` at the end.
+std::filesystem::path write_scenario(const std::filesystem::path& dir, const std::string& name,
+                                     const std::string& extra) {
+  const auto file = dir / (name + ".lua");
+  std::ofstream(file) << "scenario { name = \"branch\", preset = \"sim1\", horizon = 12 }\n"
+                         "local ticks = 0\n"
+                         "every(0.5, function()\n"
+                         "  ticks = ticks + 1\n"
+                         "  if ticks % 5 == 0 then rain(0.5 + math.random()) end\n"
+                         "end)\n"
+                      << extra;
+  return file;
+}
+
+app::RunOptions options(const std::filesystem::path& script, const std::filesystem::path& out) {
+  app::RunOptions o;
+  o.scenario = script.string();
+  o.out_dir = out;
+  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  o.quiet_stride = 1;
+  o.overrides = {{"grid_nx", "8"},        {"grid_ny", "8"},      {"slope_length", "20"},
+                 {"slope_width", "8"},    {"rain_rate", "0.2"},  {"slope_angle", "34"},
+                 {"friction_spread", "0.3"}, {"infiltration_lag", "0"}};
+  return o;
+}
+
+void run_out(app::Runner& runner) {
+  while (runner.step()) {
+  }
+  REQUIRE(runner.status() == app::RunStatus::kCompleted);
+}
+
+// Steps both lanes in turn until both are over.
+void run_lanes(app::Runner& a, app::Runner& b) {
+  bool more_a = true, more_b = true;
+  while (more_a || more_b) {
+    if (more_a) more_a = a.step();
+    if (more_b) more_b = b.step();
+  }
+  REQUIRE(a.status() == app::RunStatus::kCompleted);
+  REQUIRE(b.status() == app::RunStatus::kCompleted);
+}
+
+}  // namespace
+
+TEST_CASE("a fork from a callback: lane B runs fn from that step, lane A goes on as without branch()") {
+  const auto dir = fresh_dir("callback");
+  {
+    app::Runner plain(options(write_scenario(dir, "plain", "at(4, function() end)\n"), dir / "plain"));
+    run_out(plain);
+    app::Runner changed(options(write_scenario(dir, "changed", "at(4, function() rain(0); set { slope_angle = 36 } end)\n"),
+                                dir / "changed"));
+    run_out(changed);
+  }
+  const auto script = write_scenario(
+      dir, "fork", "at(4, function() branch(function() rain(0); set { slope_angle = 36 } end, \"dry\") end)\n");
+  app::Runner a(options(script, dir / "A"));
+  std::optional<app::Runner::ForkRequest> request;
+  while (!request && a.step()) request = a.take_fork_request();
+  REQUIRE(request);
+  CHECK(request->ordinal == 1);
+  CHECK(request->label == "dry");
+  CHECK(!request->line);
+  CHECK(request->step == a.simulation().observables().step - 1);
+  auto b = a.fork(*request, {}, dir / "B");
+  CHECK(b->simulation().observables().step == a.simulation().observables().step);
+  CHECK(b->simulation().params().rain_intensity == 0);
+  CHECK(b->simulation().params().slope_angle == 36);
+  CHECK(a.simulation().params().slope_angle == 34);
+  run_lanes(a, *b);
+  CHECK(!a.take_fork_request());
+  CHECK(!b->take_fork_request());  // the replay's own branch() call asked for nothing
+  b.reset();
+  require_same_data(dir / "plain", dir / "A");
+  require_same_data(dir / "changed", dir / "B");
+  CHECK(read(dir / "A" / "timeseries.csv") != read(dir / "B" / "timeseries.csv"));
+}
+
+TEST_CASE("a fork from the ':' line, and one by a command, equal runs that made the change there") {
+  const auto dir = fresh_dir("line");
+  const auto script = write_scenario(dir, "s", "");
+  constexpr std::int64_t kAt = 250;
+  const auto run_with = [&](const std::string& name, const std::function<void(app::Runner&)>& change) {
+    app::Runner r(options(script, dir / name));
+    while (r.simulation().observables().step < kAt) REQUIRE(r.step());
+    change(r);
+    run_out(r);
+  };
+  run_with("plain", [](app::Runner& r) { r.run_lua("x = 1"); });
+  run_with("line", [](app::Runner& r) { r.run_lua("x = 1 rain(0)"); });
+  run_with("command", [](app::Runner& r) { r.apply(engine::SetRainIntensity{3}); });
+
+  app::Runner a(options(script, dir / "A"));
+  while (a.simulation().observables().step < kAt) REQUIRE(a.step());
+  a.run_lua("x = 1 branch(function() rain(0) end)");
+  const auto request = a.take_fork_request();
+  REQUIRE(request);
+  CHECK(request->line == std::optional<std::string>("x = 1 branch(function() rain(0) end)"));
+  CHECK(request->step == kAt);
+  auto b = a.fork(*request);  // no folder given: the next free one beside A's
+  CHECK(b->options().out_dir == dir / "A.2");
+  auto c = a.fork(engine::SetRainIntensity{3}, {}, dir / "C");
+  CHECK(c->simulation().observables().step == kAt);
+  // B's journal says it is the branch side, then the line: a session or a rewind of B
+  // replays B, not A.
+  REQUIRE(b->journal().size() == 2);
+  CHECK(std::get<app::BranchSide>(b->journal()[0].what).ordinal == 1);
+  CHECK(std::get<app::LuaLine>(b->journal()[1].what).code == *request->line);
+  run_lanes(*b, *c);
+  run_out(a);
+  b.reset();
+  c.reset();
+  require_same_data(dir / "plain", dir / "A");
+  require_same_data(dir / "line", dir / "A.2");
+  require_same_data(dir / "command", dir / "C");
+}
+
+TEST_CASE("branch() in the scenario's start forks nothing and says why") {
+  const auto dir = fresh_dir("start");
+  const auto script = write_scenario(dir, "s", "on_start(function() branch(function() rain(0) end) end)\n");
+  app::Runner a(options(script, dir / "A"));
+  REQUIRE(a.step());
+  CHECK(!a.take_fork_request());
+  bool said = false;
+  for (std::size_t k = a.log().first(); k < a.log().end(); ++k)
+    said = said || a.log().at(k).text.find("branch() at the start") != std::string::npos;
+  CHECK(said);
+  CHECK(a.simulation().params().rain_intensity > 0);
+}
