@@ -1,7 +1,9 @@
 // Command-line parsing with CLI11: subcommands run, plot and params; the bare command is the view.
 #include "app/cli.hpp"
 
+#include "app/terminal_text.hpp"
 #include "engine/params.hpp"
+#include "script/scenario.hpp"
 
 #include <CLI/CLI.hpp>
 #include <charconv>
@@ -82,6 +84,13 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
       ->check(finite_positive());
   app.add_option("--from", run.initial_frames, "start from the last frame of an .xyz file")
       ->check(not_empty() & CLI::ExistingFile);
+  app.add_option("--branch-at", request.branch_at,
+                 "at this rain time fork the run into lanes A and B; B runs --branch there")
+      ->check(finite_positive());
+  app.add_option("--branch", request.branch_code,
+                 "the Lua line lane B runs at --branch-at, e.g. 'rain(0)' (run: A and B write "
+                 "OUT/A and OUT/B)")
+      ->type_name("LUA");
   app.add_option("--quiet-stride", run.quiet_stride,
                  "timeseries row every this many steps without motion (1: every step)")
       ->check(positive_integer())
@@ -95,6 +104,17 @@ void split_sets(const std::vector<std::string>& sets, RunOptions& run) {
       throw std::invalid_argument("--set " + s + ": expected KEY=VALUE (e.g. --set slope_angle=40)");
     run.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
+}
+
+// --branch-at and --branch come together, and the line must compile.
+void check_branch(const CliRequest& request) {
+  const bool at = request.branch_at >= 0, code = !request.branch_code.empty();
+  if (at != code)
+    throw std::invalid_argument(at ? "--branch-at needs --branch CODE (the Lua line lane B runs)"
+                                   : "--branch needs --branch-at T (when lane B forks)");
+  if (!code) return;
+  const std::string error = script::Scenario::syntax_error(request.branch_code, "--branch");
+  if (!error.empty()) throw std::invalid_argument(escape_controls(error));
 }
 
 }  // namespace
@@ -170,6 +190,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       if (app.count("--seed") > 0) request.run.seed = parse_seed(live_seed);
       split_sets(live_sets, request.run);
     }
+    check_branch(request);
   } catch (const std::invalid_argument& error) {
     std::cerr << "rainslide: " << error.what() << '\n';
     exit_code = kExitUsage;

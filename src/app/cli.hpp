@@ -30,6 +30,8 @@ struct CliRequest {
   std::filesystem::path plot_out;              // plot: where (default DIR/plots or FIRST/comparison)
   bool plot_log_energy = false;                // plot: kinetic energy on a log axis
   std::string plot_clock = "dynamics";         // plot: time axis of the time series
+  double branch_at = -1;                       // [time] fork a lane B at this rain time; < 0: none
+  std::string branch_code;                     // the Lua line lane B runs there
 };
 
 // False when parsing ends the program (help, version, usage error): `exit_code` then holds the

@@ -2,6 +2,9 @@
 #include "app/headless.hpp"
 
 #include "app/terminal_text.hpp"
+#include "export/plots.hpp"
+#include "export/run_folder.hpp"
+#include "tui/views.hpp"
 
 #include <unistd.h>
 
@@ -10,6 +13,8 @@
 #include <csignal>
 #include <cstdio>
 #include <iomanip>
+#include <memory>
+#include <vector>
 #include <ostream>
 
 namespace rainslide::app {
@@ -52,6 +57,24 @@ void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
 
 }  // namespace
 
+std::string write_lane_comparison(const Runner& a, const Runner& b) {
+  try {
+    const std::vector<exporter::RunData> runs{exporter::read_run_folder(a.options().out_dir),
+                                              exporter::read_run_folder(b.options().out_dir)};
+    exporter::PlotOptions options;
+    const auto& dir = a.options().out_dir;
+    // Beside the two folders when they are DIR/A and DIR/B, else under A (as `rainslide plot`).
+    options.out_dir = dir.parent_path() == b.options().out_dir.parent_path() && dir.filename() == "A"
+                          ? dir.parent_path() / "comparison"
+                          : dir / "comparison";
+    const exporter::PlotReport report = exporter::write_comparison(runs, {"lane A", "lane B"}, options);
+    return "comparison: " + std::to_string(report.written.size()) + " files in " +
+           options.out_dir.string();
+  } catch (const std::exception& error) {
+    return std::string("comparison failed: ") + error.what();
+  }
+}
+
 int exit_code_for(RunStatus status) {
   switch (status) {
     case RunStatus::kCompleted: return kExitOk;
@@ -78,28 +101,89 @@ void print_summary(const Runner& runner, std::ostream& out) {
         << "triggers.csv, particles.csv, run.json)\n";
 }
 
-int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err) {
+namespace {
+
+// One lane of a headless run: the run itself, or after a fork its second lane ("B").
+struct Lane {
+  Runner* runner = nullptr;
+  std::unique_ptr<Runner> owned;  // B's (A is the caller's)
+  char tag = 'A';
+  std::size_t log_printed = 0;    // sequence number of the next line to print
+  bool more = true;
+};
+
+}  // namespace
+
+int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
+                 const BranchPlan& branch) {
   const StopSignals signals;
   const bool progress = !quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
-  std::size_t log_printed = 0;  // sequence number of the next line to print
+  std::vector<Lane> lanes;
+  lanes.push_back({&runner, nullptr, 'A'});
+  bool tagged = branch.at >= 0;  // lines carry their lane's tag once there are (or will be) two
+  bool branch_pending = branch.at >= 0;
+  bool refused = false;  // a second fork was refused (said once)
   auto print_log = [&] {
-    const auto& log = runner.log();
-    for (log_printed = std::max(log_printed, log.first()); log_printed < log.end(); ++log_printed) {
-      const auto& line = log.at(log_printed);
-      // Events are in the catalog, details in DIR/log.txt.
-      if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
-      if (progress) err << '\r' << std::string(100, ' ') << '\r';
-      const bool problem = line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
-      (problem ? err : out) << "[t = " << line.rain_time << "] " << escape_controls(line.text)
-                            << '\n';
+    for (Lane& lane : lanes) {
+      const auto& log = lane.runner->log();
+      for (lane.log_printed = std::max(lane.log_printed, log.first()); lane.log_printed < log.end();
+           ++lane.log_printed) {
+        const auto& line = log.at(lane.log_printed);
+        // Events are in the catalog, details in DIR/log.txt.
+        if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
+        if (progress) err << '\r' << std::string(100, ' ') << '\r';
+        const bool problem =
+            line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
+        std::ostream& to = problem ? err : out;
+        if (tagged) to << '[' << lane.tag << "] ";
+        to << "[t = " << line.rain_time << "] " << escape_controls(line.text) << '\n';
+      }
     }
   };
-  while (runner.step()) {
-    if (g_stop_signal) {
-      runner.finish(RunStatus::kInterrupted);
-      break;
+  auto add_lane = [&](std::unique_ptr<Runner> lane, const std::string& what) {
+    lane->log(LogLine::Kind::kInfo, "lane B: " + what + "; its files in " +
+                                        lane->options().out_dir.string());
+    Lane b{lane.get(), std::move(lane), 'B'};
+    // (The replay's own lines are details, for B's log.txt only.)
+    lanes.push_back(std::move(b));
+    tagged = true;
+  };
+  bool interrupted = false;
+  int fork_failed = 0;
+  while (!interrupted && std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.more; })) {
+    // In lockstep: one step of each lane in turn, so both are on the same dynamics clock.
+    for (std::size_t k = 0; k < lanes.size(); ++k) {
+      Lane& lane = lanes[k];
+      if (!lane.more) continue;
+      lane.more = lane.runner->step();
+      const auto request = lane.runner->take_fork_request();
+      const auto& o = lane.runner->simulation().observables();
+      try {
+        if (k == 0 && branch_pending && lane.more && o.rain_time >= branch.at) {
+          branch_pending = false;
+          add_lane(lane.runner->fork(LuaLine{branch.code}, {}, branch.out_dir),
+                   "from t = " + tui::format_number(o.rain_time) + ", --branch '" + branch.code + "'");
+        } else if (request && lanes.size() == 1 && lane.more) {
+          add_lane(lane.runner->fork(*request),
+                   "branch() " + (request->label.empty() ? std::string("call ") + std::to_string(request->ordinal)
+                                                         : "'" + request->label + "'") +
+                       " from t = " + tui::format_number(o.rain_time));
+        } else if (request && !refused) {
+          refused = true;
+          lane.runner->log(LogLine::Kind::kWarning,
+                           "branch(): a run has two lanes at most; this call forked nothing");
+        }
+      } catch (const std::exception& error) {
+        lane.runner->log(LogLine::Kind::kError, std::string("fork failed: ") + error.what());
+        fork_failed = kExitFailure;
+      }
+      if (g_stop_signal) {
+        for (Lane& l : lanes) l.runner->finish(RunStatus::kInterrupted);
+        interrupted = true;
+        break;
+      }
     }
     if ((runner.simulation().observables().step & 255) == 0) {
       print_log();
@@ -112,14 +196,32 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   }
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
-  if (runner.status() == RunStatus::kInterrupted && runner.output_error().empty())
-    err << "interrupted: outputs so far are in "
-        << escape_controls(runner.options().out_dir.string()) << "\n";
-  if (plots && !runner.options().out_dir.empty())
-    out << escape_controls(runner.export_now()) << '\n';
-  if (!quiet) print_summary(runner, out);
-  if (!runner.output_error().empty()) return kExitOutput;  // the reason is in the log above
-  return exit_code_for(runner.status());
+  if (branch_pending)
+    err << "--branch-at " << branch.at << ": the run ended at t = "
+        << runner.simulation().observables().rain_time << ", before the branch\n";
+  for (const Lane& lane : lanes) {
+    const Runner& r = *lane.runner;
+    if (r.status() == RunStatus::kInterrupted && r.output_error().empty())
+      err << "interrupted: outputs so far are in " << escape_controls(r.options().out_dir.string())
+          << "\n";
+    if (plots && !r.options().out_dir.empty())
+      out << (tagged ? std::string("[") + lane.tag + "] " : "") << escape_controls(lane.runner->export_now())
+          << '\n';
+    if (!quiet) {
+      if (tagged) out << "lane " << lane.tag << ": ";
+      print_summary(r, out);
+    }
+  }
+  if (plots && lanes.size() == 2 && !runner.options().out_dir.empty() &&
+      !lanes[1].runner->options().out_dir.empty())
+    out << escape_controls(write_lane_comparison(*lanes[0].runner, *lanes[1].runner)) << '\n';
+  // The worst of the lanes: an output failure first, then A's status, then B's.
+  for (const Lane& lane : lanes)
+    if (!lane.runner->output_error().empty()) return kExitOutput;  // the reason is in the log
+  for (const Lane& lane : lanes)
+    if (const int code = exit_code_for(lane.runner->status()); code != kExitOk) return code;
+  if (branch_pending) return kExitUsage;
+  return fork_failed;
 }
 
 }  // namespace rainslide::app

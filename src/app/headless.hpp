@@ -1,15 +1,30 @@
 // `rainslide run`: the runner loop without a screen, with a progress bar and a summary.
 #pragma once
 
+#include <filesystem>
 #include <iosfwd>
+#include <string>
 
 #include "app/cli.hpp"
 #include "app/runner.hpp"
 
 namespace rainslide::app {
 
+// `--branch-at T --branch CODE`: when the rain clock reaches T, fork a lane B that runs CODE
+// (a Lua line) there and writes to out_dir; at < 0: none.
+struct BranchPlan {
+  double at = -1;  // [time] rain clock
+  std::string code;
+  std::filesystem::path out_dir;
+};
 // Runs to the horizon (or Ctrl-C / SIGTERM), finishing the outputs; returns the exit status.
-int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err);
+// A fork (the plan, or the scenario's branch()) adds lane B, stepped in lockstep with the
+// run; the exit status is the worse of the two lanes'.
+int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
+                 const BranchPlan& branch = {});
+// Comparison plots of two lanes' folders (DIR/comparison for DIR/A and DIR/B, else under A's
+// folder); returns a line saying where they went or why not. Never throws.
+std::string write_lane_comparison(const Runner& a, const Runner& b);
 
 // Exit status for a finished run.
 int exit_code_for(RunStatus status);

@@ -3,7 +3,10 @@
 #include "app/live.hpp"
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include <vector>
 
 #include "tui/history.hpp"
+#include "tui/lanes.hpp"
 #include "tui/layout.hpp"
 #include "tui/screen.hpp"
 #include "tui/snapshot.hpp"
@@ -187,8 +191,17 @@ class LiveLoop {
 
  private:
   [[nodiscard]] double dt() const { return runner_->simulation().params().dt; }
+  // Lane A (the run) is on.
   [[nodiscard]] bool running() const { return !finished_ && runner_->status() == RunStatus::kRunning; }
-  [[nodiscard]] bool stepping() const { return !ui_.paused && running(); }
+  [[nodiscard]] bool lane_b_running() const {
+    return lane_b_ && !lane_b_->finished && lane_b_->runner->status() == RunStatus::kRunning;
+  }
+  [[nodiscard]] int lane_count() const { return lane_b_ ? 2 : 1; }
+  [[nodiscard]] const engine::Simulation& lane_simulation(int k) const {
+    return k == 0 || !lane_b_ ? runner_->simulation() : lane_b_->runner->simulation();
+  }
+  [[nodiscard]] bool any_running() const { return running() || lane_b_running(); }
+  [[nodiscard]] bool stepping() const { return !ui_.paused && any_running(); }
 
   int quit(int code) {
     finish();
@@ -196,34 +209,67 @@ class LiveLoop {
   }
 
   void finish() {
+    finish_lane_b();
     if (finished_) return;
     finished_ = true;
     runner_->finish(runner_->status() == RunStatus::kRunning ? RunStatus::kInterrupted
                                                              : runner_->status());
   }
 
+  void finish_lane_b() {
+    if (!lane_b_ || lane_b_->finished) return;
+    lane_b_->finished = true;
+    Runner& b = *lane_b_->runner;
+    b.finish(b.status() == RunStatus::kRunning ? RunStatus::kInterrupted : b.status());
+  }
+
+  static void push_history(tui::History& history, const Runner& runner) {
+    const auto& o = runner.simulation().observables();
+    history.push({.time = o.dynamics_time, .kinetic_energy = o.kinetic_energy, .moving = o.moving,
+                  .rain_intensity = o.rain_intensity, .water = o.total_water});
+  }
+
+  // One step of each lane still running (in lockstep: the same dynamics clock), then what the
+  // steps asked for. A lane that is over keeps its last sample in the chart, so both charts
+  // keep the same columns.
   void step_once() {
-    const std::size_t events_before = runner_->simulation().events().size();
-    const bool more = runner_->step();
-    const auto& o = runner_->simulation().observables();
-    if (runner_->status() == RunStatus::kRunning) {
-      const bool event_started = runner_->simulation().events().size() > events_before;
-      if (event_started) event_steps_.push_back(o.step);  // the step its first trigger came in
-      if (event_started || o.dynamics_time >= next_ring_time_) remember(runner_->snapshot());
+    if (running()) {
+      const std::size_t events_before = runner_->simulation().events().size();
+      const bool more = runner_->step();
+      const auto& o = runner_->simulation().observables();
+      if (runner_->status() == RunStatus::kRunning) {
+        const bool event_started = runner_->simulation().events().size() > events_before;
+        if (event_started) event_steps_.push_back(o.step);  // the step its first trigger came in
+        if (event_started || o.dynamics_time >= next_ring_time_) remember(runner_->snapshot());
+      }
+      if (ui_.follow >= 0) {
+        const auto& p = runner_->simulation().particles();
+        if (ui_.follow < p.size()) tui::update_track(ui_, p.x[ui_.follow], p.y[ui_.follow]);
+      }
+      if (!more || runner_->status() != RunStatus::kRunning) {
+        if (runner_->status() == RunStatus::kCompleted)
+          note(tui::LogEntry::Kind::kInfo, lane_b_ ? "lane A completed" : "run completed");
+      }
     }
-    history_.push({.time = o.dynamics_time, .kinetic_energy = o.kinetic_energy, .moving = o.moving,
-                   .rain_intensity = o.rain_intensity, .water = o.total_water});
-    if (ui_.follow >= 0) {
-      const auto& p = runner_->simulation().particles();
-      if (ui_.follow < p.size()) tui::update_track(ui_, p.x[ui_.follow], p.y[ui_.follow]);
+    push_history(history_, *runner_);
+    if (lane_b_) {
+      Runner& b = *lane_b_->runner;
+      if (lane_b_running()) {
+        b.step();
+        if (b.status() == RunStatus::kCompleted) note_b(tui::LogEntry::Kind::kInfo, "lane B completed");
+      }
+      push_history(lane_b_->history, b);
     }
     ++steps_in_window_;
-    if (runner_->take_next_avalanche_request()) start_chase();
+    fork_when_planned();
+    if (runner_->take_next_avalanche_request() ||
+        (lane_b_ && lane_b_->runner->take_next_avalanche_request()))
+      start_chase();
     follow_chase();
     take_pause();
     take_restore();
-    if (!more || runner_->status() != RunStatus::kRunning) {
-      if (runner_->status() == RunStatus::kCompleted) note(tui::LogEntry::Kind::kInfo, "run completed");
+    take_fork();
+    if (!any_running()) {
       ui_.paused = true;
       debt_ = 0;
     }
@@ -248,27 +294,38 @@ class LiveLoop {
 
   // Copies the run's new lines (by sequence number: none skipped when the run's log drops old
   // ones) into the view's log, without the details meant for log.txt only.
+  // With two lanes each line carries its lane's tag.
   void sync_log() {
-    const tui::LogBuffer& lines = runner_->log();
-    std::size_t added = 0;
-    for (runner_log_seen_ = std::max(runner_log_seen_, lines.first()); runner_log_seen_ < lines.end();
-         ++runner_log_seen_) {
-      const LogLine& l = lines.at(runner_log_seen_);
-      if (l.kind == LogLine::Kind::kDetail) continue;
-      log_.push(l);
-      ++added;
-    }
+    std::size_t added = copy_log(*runner_, runner_log_seen_, lane_b_ ? "[A] " : "");
+    if (lane_b_) added += copy_log(*lane_b_->runner, lane_b_->log_seen, "[B] ");
     // Scrolled back: keep the lines being read in place while new ones arrive.
     if (ui_.log_scroll > 0) ui_.log_scroll = std::min(ui_.log_scroll + added, log_.size() - 1);
+  }
+
+  std::size_t copy_log(const Runner& runner, std::size_t& seen, const std::string& tag) {
+    const tui::LogBuffer& lines = runner.log();
+    std::size_t added = 0;
+    for (seen = std::max(seen, lines.first()); seen < lines.end(); ++seen) {
+      const LogLine& l = lines.at(seen);
+      if (l.kind == LogLine::Kind::kDetail) continue;
+      log_.push(tag.empty() ? l : LogLine{l.kind, l.rain_time, tag + l.text});
+      ++added;
+    }
+    return added;
+  }
+
+  void note_b(tui::LogEntry::Kind kind, std::string text) {
+    lane_b_->runner->log(kind, std::move(text));
+    sync_log();
   }
 
   // N / next_avalanche(): full speed until the next event starts, then a speed a class can
   // follow (5x, or slower if the view already ran slower), then a pause when it ends.
   void start_chase() {
-    if (!running()) return note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
+    if (!any_running()) return note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
     if (chase_ == Chase::kOff) chase_speed_ = ui_.speed_index;
     chase_ = Chase::kToStart;
-    chase_event_ = runner_->simulation().events().size();
+    for (int k = 0; k < lane_count(); ++k) chase_from_[static_cast<std::size_t>(k)] = lane_simulation(k).events().size();
     ui_.speed_index = static_cast<int>(tui::kSpeeds.size()) - 1;
     ui_.paused = false;
     debt_ = 0;
@@ -278,13 +335,22 @@ class LiveLoop {
 
   void follow_chase() {
     if (chase_ == Chase::kOff) return;
-    const auto& events = runner_->simulation().events();
+    if (chase_ == Chase::kToStart)  // the first lane whose next avalanche starts
+      for (int k = 0; k < lane_count(); ++k)
+        if (lane_simulation(k).events().size() > chase_from_[static_cast<std::size_t>(k)]) {
+          chase_lane_ = k;
+          chase_event_ = chase_from_[static_cast<std::size_t>(k)];
+          break;
+        }
+    if (chase_lane_ >= lane_count()) chase_lane_ = 0;
+    const auto& events = lane_simulation(chase_lane_).events();
+    const std::string lane = lane_b_ ? std::string("lane ") + "AB"[chase_lane_] + ": " : "";
     if (chase_ == Chase::kToStart && events.size() > chase_event_) {
       chase_ = Chase::kToEnd;
       ui_.speed_index = std::min(chase_speed_, kWatchSpeedIndex);
       debt_ = 0;
       note(tui::LogEntry::Kind::kInfo,
-           "avalanche " + std::to_string(events[chase_event_].id) + " started: watching at " +
+           lane + "avalanche " + std::to_string(events[chase_event_].id) + " started: watching at " +
                speed_text(ui_.speed()) + ", it pauses when it ends");
     }
     if (chase_ == Chase::kToEnd && chase_event_ < events.size() && !events[chase_event_].ongoing()) {
@@ -293,7 +359,7 @@ class LiveLoop {
       debt_ = 0;
       const auto& e = events[chase_event_];
       note(tui::LogEntry::Kind::kInfo,
-           "avalanche " + std::to_string(e.id) + " ended (" + std::to_string(e.particles) +
+           lane + "avalanche " + std::to_string(e.id) + " ended (" + std::to_string(e.particles) +
                (e.particles == 1 ? " particle" : " particles") + "): paused; N runs to the next");
     }
   }
@@ -312,7 +378,11 @@ class LiveLoop {
 
   // Acts on a pause the run asked for (pause(), a script error).
   void take_pause() {
-    switch (runner_->take_pause_request()) {
+    PauseRequest request = runner_->take_pause_request();
+    if (lane_b_)
+      if (const PauseRequest b = lane_b_->runner->take_pause_request(); b != PauseRequest::kNone)
+        request = request == PauseRequest::kNone ? b : request;
+    switch (request) {
       case PauseRequest::kNone: return;
       case PauseRequest::kScript: note(tui::LogEntry::Kind::kInfo, "paused by the scenario (space resumes)"); break;
       case PauseRequest::kScriptError: break;  // the runner said why and what to do
@@ -324,14 +394,14 @@ class LiveLoop {
   // Returns an exit code when the input asks to quit.
   std::optional<int> handle(const tui::InputEvent& event) {
     if (event.key == tui::keys::kResize) terminal_.force_redraw();
-    const tui::Layout layout = tui::compute_layout(terminal_.width(), terminal_.height());
+    const tui::Layout layout = screen_layout();
     const tui::Response r = tui::handle_input(ui_, event, snapshot_, layout);
     if (!r.text.empty() && r.request != tui::Request::kRunLua) note(tui::LogEntry::Kind::kInfo, r.text);
     switch (r.request) {
       case tui::Request::kNone: break;
       case tui::Request::kQuit: return 0;
       case tui::Request::kStep:
-        if (running()) step_once();
+        if (any_running()) step_once();
         else note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
         break;
       case tui::Request::kToggleRain: toggle_rain(); break;
@@ -347,39 +417,55 @@ class LiveLoop {
       case tui::Request::kBookmark: bookmark(); break;
       case tui::Request::kListBookmarks: list_bookmarks(); break;
       case tui::Request::kNextAvalanche: start_chase(); break;
+      case tui::Request::kFork: fork_rain_switched(); break;
+      case tui::Request::kCloseLane: close_lane_b("closed"); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
-        try {
-          runner_->run_lua(r.text);
-        } catch (const std::exception& e) {
-          note(tui::LogEntry::Kind::kError, e.what());
+        // Both lanes run it: after a fork the one difference between them stays the branch.
+        for (Runner* lane : lanes()) {
+          try {
+            lane->run_lua(r.text);
+          } catch (const std::exception& e) {
+            note(tui::LogEntry::Kind::kError, e.what());
+          }
         }
         sync_log();
         take_pause();
         take_restore();
+        take_fork();
         break;
       case tui::Request::kSpeedChanged:
       case tui::Request::kPauseChanged:
         debt_ = 0;  // the lag is measured from the last change
         cancel_chase("the speed or pause changed by hand");
-        if (!ui_.paused && !running())
+        if (!ui_.paused && !any_running())
           note(tui::LogEntry::Kind::kInfo, "the run is over: R restarts it");
         break;
     }
     return std::nullopt;
   }
 
+  // The lanes on screen: A, then B if there is one.
+  [[nodiscard]] std::vector<Runner*> lanes() {
+    std::vector<Runner*> out{runner_};
+    if (lane_b_running()) out.push_back(lane_b_->runner.get());
+    return out;
+  }
+
+  // Keys act on every lane: r switches the rain as lane A's is (off in both, or on in both);
+  // I/i and A/a step each lane's own value.
   void toggle_rain() {
     const double now = runner_->simulation().params().rain_intensity;
+    const std::string both = lane_b_ ? " in both lanes" : "";
     try {
       if (now > 0) {
         rain_before_off_ = now;
-        runner_->apply(engine::SetRainIntensity{0});
-        note(tui::LogEntry::Kind::kInfo, "rain off (r turns it back on)");
+        for (Runner* lane : lanes()) lane->apply(engine::SetRainIntensity{0});
+        note(tui::LogEntry::Kind::kInfo, "rain off" + both + " (r turns it back on)");
       } else {
         const double on = rain_before_off_ > 0 ? rain_before_off_ : 1.0;
-        runner_->apply(engine::SetRainIntensity{on});
-        note(tui::LogEntry::Kind::kInfo, "rain on, I = " + tui::format_number(on));
+        for (Runner* lane : lanes()) lane->apply(engine::SetRainIntensity{on});
+        note(tui::LogEntry::Kind::kInfo, "rain on" + both + ", I = " + tui::format_number(on));
       }
     } catch (const std::exception& e) {
       note(tui::LogEntry::Kind::kError, e.what());
@@ -387,23 +473,118 @@ class LiveLoop {
   }
 
   void step_rain(bool up) {
-    if (!running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
-    const double before = runner_->simulation().params().rain_intensity;
-    const double after = next_rain(before, up);
-    runner_->apply(engine::SetRainIntensity{after});
-    if (runner_->simulation().params().rain_intensity != after) return;  // rejected: logged
-    if (after > 0) rain_before_off_ = after;
-    note(tui::LogEntry::Kind::kInfo, "rain I = " + setting(after) + " (was " + setting(before) + ")");
+    if (!any_running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
+    for (Runner* lane : lanes()) {
+      const double before = lane->simulation().params().rain_intensity;
+      const double after = next_rain(before, up);
+      lane->apply(engine::SetRainIntensity{after});
+      if (lane->simulation().params().rain_intensity != after) continue;  // rejected: logged
+      if (after > 0 && lane == runner_) rain_before_off_ = after;
+      lane->log(tui::LogEntry::Kind::kInfo, "rain I = " + setting(after) + " (was " + setting(before) + ")");
+    }
+    sync_log();
   }
 
   void step_slope(double change) {
+    if (!any_running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
+    for (Runner* lane : lanes()) {
+      const double before = lane->simulation().params().slope_angle;
+      const double after = before + change;
+      lane->apply(engine::SetParam{"slope_angle", after});  // the path of set{slope_angle = ...}
+      if (lane->simulation().params().slope_angle != after) continue;  // rejected: logged
+      lane->log(tui::LogEntry::Kind::kInfo,
+                "slope angle " + setting(after) + " deg (was " + setting(before) + " deg)");
+    }
+    sync_log();
+  }
+
+  // F: lane B, where the rain is switched from here (stopped if it rains, else started).
+  void fork_rain_switched() {
     if (!running()) return note(tui::LogEntry::Kind::kWarning, "the run is over: R restarts it");
-    const double before = runner_->simulation().params().slope_angle;
-    const double after = before + change;
-    runner_->apply(engine::SetParam{"slope_angle", after});  // the path of set{slope_angle = ...}
-    if (runner_->simulation().params().slope_angle != after) return;  // rejected: logged
-    note(tui::LogEntry::Kind::kInfo,
-         "slope angle " + setting(after) + " deg (was " + setting(before) + " deg)");
+    const double now = runner_->simulation().params().rain_intensity;
+    const double other = now > 0 ? 0 : (rain_before_off_ > 0 ? rain_before_off_ : 1.0);
+    const std::string t = tui::format_number(runner_->simulation().observables().rain_time);
+    const engine::Command change{engine::SetRainIntensity{other}};
+    fork_lane([&](const Runner::Progress& p) { return runner_->fork(Runner::Change{change}, p); },
+              other == 0 ? "rain stopped at t = " + t : "rain I = " + setting(other) + " from t = " + t);
+  }
+
+  // --branch-at T --branch CODE in the view: lane B forks when lane A's rain clock reaches T.
+  void fork_when_planned() {
+    if (branch_done_ || options_.branch_at < 0 || !running()) return;
+    const double t = runner_->simulation().observables().rain_time;
+    if (t < options_.branch_at) return;
+    branch_done_ = true;
+    const LuaLine line{options_.branch_code};
+    fork_lane([&](const Runner::Progress& p) { return runner_->fork(Runner::Change{line}, p); },
+              options_.branch_code + " from t = " + tui::format_number(t));
+  }
+
+  // A branch(fn) the scenario or the ':' line called.
+  void take_fork() {
+    if (lane_b_ && lane_b_->runner->take_fork_request())
+      note_b(tui::LogEntry::Kind::kWarning, "branch(): two lanes at most; X closes lane B first");
+    const auto request = runner_->take_fork_request();
+    if (!request) return;
+    if (lane_b_)
+      return note(tui::LogEntry::Kind::kWarning, "branch(): two lanes at most; X closes lane B first");
+    const std::string t = tui::format_number(runner_->simulation().observables().rain_time);
+    const std::string what = !request->label.empty() ? request->label
+                             : request->line         ? ":" + *request->line
+                                                     : "branch() call " + std::to_string(request->ordinal);
+    fork_lane([&](const Runner::Progress& p) { return runner_->fork(*request, p); }, what + " from t = " + t);
+  }
+
+  void fork_lane(const std::function<std::unique_ptr<Runner>(const Runner::Progress&)>& make,
+                 const std::string& label) {
+    if (lane_b_)
+      return note(tui::LogEntry::Kind::kWarning, "two lanes already: X closes lane B, then fork again");
+    std::unique_ptr<Runner> b;
+    try {
+      b = make(progress_line("forking"));
+    } catch (const std::exception& e) {
+      rewinding_.clear();
+      ui_.paused = true;
+      return note(tui::LogEntry::Kind::kError, std::string("fork failed, the run goes on: ") + e.what());
+    }
+    rewinding_.clear();
+    cancel_chase("a lane forked");
+    note(tui::LogEntry::Kind::kInfo, "lane A goes on as it was; lane B: " + label);
+    lane_b_.emplace();
+    lane_b_->runner = std::move(b);
+    lane_b_->label = label;
+    lane_b_->history = history_;  // the same past
+    ui_.lanes = true;
+    const auto& dir = lane_b_->runner->options().out_dir;
+    note_b(tui::LogEntry::Kind::kInfo, label + (dir.empty() ? std::string() : "; files in " + dir.string()) +
+                                           " (X closes it)");
+  }
+
+  void close_lane_b(const std::string& why) {
+    if (!lane_b_) return note(tui::LogEntry::Kind::kInfo, "one lane only: F forks a second");
+    finish_lane_b();
+    const auto dir = lane_b_->runner->options().out_dir;
+    const auto dir_a = runner_->options().out_dir;
+    note_b(tui::LogEntry::Kind::kInfo,
+           "lane B " + why + (dir.empty() ? std::string() : "; its files are complete in " + dir.string() +
+                                                                 " (compare: rainslide plot " + dir_a.string() +
+                                                                 " " + dir.string() + ")"));
+    lane_b_.reset();
+    ui_.lanes = false;
+    cancel_chase("lane B closed");
+  }
+
+  // The view's progress line while a replay runs for more than a second (a rewind, a fork).
+  Runner::Progress progress_line(std::string what) {
+    const auto started = Clock::now();
+    auto last_frame = std::make_shared<Clock::time_point>(started);
+    return [this, started, last_frame, what](std::int64_t done, std::int64_t total) {
+      const auto now = Clock::now();
+      if (now - started < kQuietRewind || now - *last_frame < kFrame || total <= 0) return;
+      *last_frame = now;
+      rewinding_ = what + " " + std::to_string(done * 100 / total) + "%";
+      draw();
+    };
   }
 
   // Keeps a snapshot in the ring, dropping the oldest beyond the ring's bounds.
@@ -483,15 +664,7 @@ class LiveLoop {
   // Replaces the run by one restored from `from` (replayed from the start, then stepped on to
   // `step`), paused there; the old run's folder is flushed and kept.
   void restore(const RunSnapshot& from, std::int64_t step, const std::string& what) {
-    const auto started = Clock::now();
-    auto last_frame = started;
-    const auto progress = [&](std::int64_t done, std::int64_t total) {
-      const auto now = Clock::now();
-      if (now - started < kQuietRewind || now - last_frame < kFrame || total <= 0) return;
-      last_frame = now;
-      rewinding_ = "rewinding " + std::to_string(done * 100 / total) + "%";
-      draw();
-    };
+    const Runner::Progress progress = progress_line("rewinding");
     std::unique_ptr<Runner> fresh;
     try {
       fresh = runner_->restore(from, progress, step);
@@ -501,6 +674,7 @@ class LiveLoop {
       return note(tui::LogEntry::Kind::kError, std::string("rewind failed, the run goes on: ") + e.what());
     }
     rewinding_.clear();
+    if (lane_b_) close_lane_b("ended by the rewind (lane A went back)");
     finish();  // the old run's files are complete and stay where they are
     owned_ = std::move(fresh);
     runner_ = owned_.get();
@@ -528,9 +702,22 @@ class LiveLoop {
       note(tui::LogEntry::Kind::kInfo,
            options_.export_now ? options_.export_now(*runner_)
                                : runner_->export_now(Runner::ExportMode::kBackground));
+      if (!lane_b_) return;
+      Runner& b = *lane_b_->runner;
+      note_b(tui::LogEntry::Kind::kInfo, options_.export_now ? options_.export_now(b)
+                                                             : b.export_now(Runner::ExportMode::kBackground));
+      if (!runner_->options().out_dir.empty() && !b.options().out_dir.empty())
+        note(tui::LogEntry::Kind::kInfo, "compare the lanes: rainslide plot " +
+                                             runner_->options().out_dir.string() + " " +
+                                             b.options().out_dir.string());
     } catch (const std::exception& e) {
       note(tui::LogEntry::Kind::kError, std::string("export failed: ") + e.what());
     }
+  }
+
+  [[nodiscard]] tui::Layout screen_layout() const {
+    const int w = terminal_.width(), h = terminal_.height();
+    return lane_b_ ? tui::compute_lane_layout(w, h).base : tui::compute_layout(w, h);
   }
 
   void reload() {
@@ -547,7 +734,9 @@ class LiveLoop {
            std::string("reload failed, the current run goes on: ") + e.what());
       return;
     }
+    if (lane_b_) close_lane_b("ended by the reload");
     finish();  // flush the old run's files before the new run opens the folder
+    branch_done_ = false;
     try {
       std::unique_ptr<Runner> fresh = options_.make_runner();
       owned_ = std::move(fresh);  // the previous owned runner (if any) is released here
@@ -572,6 +761,7 @@ class LiveLoop {
 
   void draw() {
     runner_->poll();  // a background export may have finished
+    if (lane_b_) lane_b_->runner->poll();
     sync_log();
     tui::RunInfo info;
     info.scenario = runner_->scenario_name();
@@ -597,9 +787,20 @@ class LiveLoop {
 
     const int w = terminal_.width(), h = terminal_.height();
     if (buffer_.width() != w || buffer_.height() != h) buffer_.resize(w, h);
-    const tui::Layout layout = tui::compute_layout(w, h);
+    const tui::Layout layout = screen_layout();
     if (!layout.too_small) follow_in_view(layout);
-    tui::draw_screen(buffer_, snapshot_, ui_, history_, tui::glyphs_for(terminal_.unicode()));
+    const tui::Glyphs& glyphs = tui::glyphs_for(terminal_.unicode());
+    if (lane_b_) {
+      const Runner& b = *lane_b_->runner;
+      tui::RunInfo lane;
+      lane.state = lane_b_->finished && b.status() == RunStatus::kRunning ? "stopped"
+                                                                          : state_text(b.status(), ui_.paused);
+      tui::fill_snapshot(lane_b_->snapshot, b.simulation(), std::move(lane));
+      tui::draw_lane_screen(buffer_, {'A', "as it was", &snapshot_, &history_},
+                            {'B', lane_b_->label, &lane_b_->snapshot, &lane_b_->history}, ui_, glyphs);
+    } else {
+      tui::draw_screen(buffer_, snapshot_, ui_, history_, glyphs);
+    }
     terminal_.present(buffer_);
   }
 
@@ -628,12 +829,25 @@ class LiveLoop {
   // Running to the next avalanche (N): waiting for it to start, then for it to end.
   enum class Chase { kOff, kToStart, kToEnd } chase_ = Chase::kOff;
   std::size_t chase_event_ = 0;   // index in events() of the avalanche awaited or watched
+  int chase_lane_ = 0;            // ... in this lane's (0: A, 1: B)
+  std::array<std::size_t, 2> chase_from_{};  // each lane's events when the chase began
   int chase_speed_ = 0;           // the speed index before the chase
   double rain_before_off_ = 0;
   std::deque<RunSnapshot> ring_;       // the automatic snapshots, oldest first
   double next_ring_time_ = 0;          // [time] dynamics clock of the next ring snapshot
   std::vector<std::int64_t> event_steps_;  // the step in which each event seen so far started
-  std::string rewinding_;              // the header's state while a rewind replays
+  std::string rewinding_;              // the header's state while a rewind or a fork replays
+  // Lane B after a fork: a second run stepped in lockstep with runner_ (lane A).
+  struct LaneB {
+    std::unique_ptr<Runner> runner;
+    std::string label;        // what differs: "rain stopped at t = 20" ...
+    tui::History history;
+    tui::Snapshot snapshot;
+    std::size_t log_seen = 0;  // sequence number of its next log line to copy
+    bool finished = false;     // runner->finish() was called
+  };
+  std::optional<LaneB> lane_b_;
+  bool branch_done_ = false;           // the --branch-at fork happened (or A ended first)
   std::optional<std::filesystem::file_time_type> watched_mtime_;
   Clock::time_point rate_start_ = Clock::now();
   long steps_in_window_ = 0;

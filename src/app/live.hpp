@@ -24,6 +24,9 @@ struct LiveOptions {
   double speed = -1;          // [sim time per real second] initial speed; < 0: the UI default
   bool start_paused = false;
   bool mouse = true;          // ask the terminal for mouse clicks (picking a particle)
+  // --branch-at T --branch CODE: lane B forks when lane A's rain clock reaches T and runs CODE.
+  double branch_at = -1;      // [time]; < 0: no planned fork
+  std::string branch_code;
 };
 
 // Runs the full-screen view on the controlling terminal until the user quits ('q'), or SIGINT /

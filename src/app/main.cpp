@@ -111,9 +111,14 @@ int main(int argc, char** argv) {
     case app::Mode::kParams: return print_params();
     case app::Mode::kPlot: return plot_folders(request);
     case app::Mode::kRun: {
+      app::BranchPlan branch;
+      if (request.branch_at >= 0) {  // both lanes inside OUT
+        branch = {request.branch_at, request.branch_code, request.run.out_dir / "B"};
+        request.run.out_dir /= "A";
+      }
       auto runner = make_runner(request.run, exit_code);
       if (!runner) return exit_code;
-      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr);
+      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr, branch);
     }
     case app::Mode::kLive: break;
   }
@@ -131,6 +136,8 @@ int main(int argc, char** argv) {
   auto runner = make_runner(request.run, exit_code);
   if (!runner) return exit_code;
   app::LiveOptions live;
+  live.branch_at = request.branch_at;
+  live.branch_code = request.branch_code;
   if (request.run.scenario.size() > 4 &&
       request.run.scenario.compare(request.run.scenario.size() - 4, 4, ".lua") == 0)
     live.scenario_file = request.run.scenario;

@@ -487,14 +487,15 @@ std::unique_ptr<Runner> Runner::fork(const ForkRequest& request, const Progress&
   return lane;
 }
 
-std::unique_ptr<Runner> Runner::fork(const engine::Command& command, const Progress& progress,
+std::unique_ptr<Runner> Runner::fork(const Change& change, const Progress& progress,
                                      std::filesystem::path out_dir) const {
   const std::int64_t now = simulation_->observables().step;
   std::unique_ptr<Runner> lane = replay(lane_folder(std::move(out_dir)), journal_, journal_.size(),
                                         now, simulation_.get(), progress, now);
   if (progress) progress(now, now);
   lane->end_replay(*this);
-  lane->apply(command);
+  if (const auto* line = std::get_if<LuaLine>(&change)) lane->run_lua(line->code);
+  else lane->apply(std::get<engine::Command>(change));
   return lane;
 }
 

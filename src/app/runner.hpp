@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include "app/snapshot.hpp"
@@ -169,12 +170,13 @@ class Runner {
   // The new lane of a fork: a fresh run writing to out_dir (empty: next_free_folder of this
   // run's folder; none when this run writes none) that replays this run to the request's step
   // and takes the branch side of its branch() call, where fn runs; it ends level with this run.
-  // The second form differs by a command applied now instead (the view's "rain stopped here"),
-  // and checks the replay against this run bit for bit first. Throws what restore() throws.
+  // The second form differs by a command or a Lua line applied now instead (the view's "rain
+  // stopped here", `--branch-at T --branch CODE`), and checks the replay against this run bit
+  // for bit first. Throws what restore() throws.
   [[nodiscard]] std::unique_ptr<Runner> fork(const ForkRequest& request, const Progress& progress = {},
                                              std::filesystem::path out_dir = {}) const;
-  [[nodiscard]] std::unique_ptr<Runner> fork(const engine::Command& command,
-                                             const Progress& progress = {},
+  using Change = std::variant<engine::Command, LuaLine>;
+  [[nodiscard]] std::unique_ptr<Runner> fork(const Change& change, const Progress& progress = {},
                                              std::filesystem::path out_dir = {}) const;
 
  private:

@@ -359,6 +359,15 @@ StepRequests Scenario::after_step(engine::Simulation& sim) {
 
 void Scenario::take_branch_side(int ordinal) { context_->branch_sides.push_back(ordinal); }
 
+std::string Scenario::syntax_error(const std::string& code, const std::string& chunk_name) {
+  const std::unique_ptr<lua_State, decltype(&lua_close)> L(luaL_newstate(), &lua_close);
+  if (!L) throw std::bad_alloc();
+  const std::string name = "=" + chunk_name;
+  if (luaL_loadbufferx(L.get(), code.data(), code.size(), name.c_str(), "t") == LUA_OK) return "";
+  const char* message = lua_tostring(L.get(), -1);
+  return message ? message : "syntax error";
+}
+
 int Scenario::branch_calls() const { return context_->branch_calls; }
 
 void Scenario::set_bookmarks(std::vector<BookmarkInfo> bookmarks) {

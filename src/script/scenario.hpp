@@ -126,6 +126,9 @@ class Scenario {
   // From now on the ordinal-th branch(fn) call (1, 2, ...) runs fn instead of asking to fork:
   // this run is the new lane of that fork.
   void take_branch_side(int ordinal);
+  // "" when code compiles as a Lua chunk (text only), else the parser's message, naming
+  // chunk_name as the file. Runs nothing.
+  [[nodiscard]] static std::string syntax_error(const std::string& code, const std::string& chunk_name);
   // branch(fn) calls so far.
   [[nodiscard]] int branch_calls() const;
 

@@ -57,6 +57,8 @@ enum class Action {
   kBookmark,
   kListBookmarks,
   kNextAvalanche,  // full speed to the next event, watch it, pause at its end
+  kFork,           // fork lane B here with the rain switched (on -> off, off -> on)
+  kCloseLane,      // end lane B (its folder stays complete)
   kRedraw,
   kCommandLine,
 };

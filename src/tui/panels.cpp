@@ -443,14 +443,17 @@ void draw_footer(CellBuffer& buf, const Rect& r, const UiState& ui, const Glyphs
   }
   // In the order a lesson needs them; those that do not fit whole are left to `?`.
   static constexpr std::string_view kHints[] = {
-      "q quit", "? help",  "space pause", "N next avalanche", "r rain", "I/i rain I", "A/a slope", "v view",
+      "q quit", "? help",  "space pause", "N next avalanche", "r rain", "F fork", "I/i rain I", "A/a slope", "v view",
       "e export", "+/- speed", ". step", ": lua", "L log",    "f follow",  "z/Z zoom",
       "hjkl pan", "R reload"};
   std::string hints;
-  for (const std::string_view hint : kHints)
+  for (std::string_view hint : kHints) {
+    if (ui.lanes && hint == "F fork") hint = "X close B";
     if (static_cast<int>(hints.size() + 2 + hint.size()) <= r.w) (hints += "  ") += hint;
+  }
   buf.text(r.x, r.y, hints.substr(1), kLabelStyle, r.w, !g.unicode);
 }
+
 
 std::string follow_line(const Snapshot& s, int i) {
   if (i < 0 || i >= s.size()) return "";

@@ -58,6 +58,7 @@ struct UiState {
   CommandLine command;
   std::size_t log_scroll = 0;  // log lines hidden below the pane (0: live, the newest shown)
   bool log_expanded = false;   // the big log over the map (L)
+  bool lanes = false;          // two lanes on screen (the live loop sets it)
   [[nodiscard]] double speed() const { return kSpeeds[static_cast<std::size_t>(speed_index)]; }
 };
 
@@ -83,6 +84,8 @@ enum class Request {
   kBookmark,
   kListBookmarks,
   kNextAvalanche,  // the live loop runs to the next event, slows down, pauses at its end
+  kFork,         // the live loop forks lane B with the rain switched
+  kCloseLane,
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,

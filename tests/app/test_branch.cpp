@@ -134,7 +134,7 @@ TEST_CASE("a fork from the ':' line, and one by a command, equal runs that made 
   CHECK(request->step == kAt);
   auto b = a.fork(*request);  // no folder given: the next free one beside A's
   CHECK(b->options().out_dir == dir / "A.2");
-  auto c = a.fork(engine::SetRainIntensity{3}, {}, dir / "C");
+  auto c = a.fork(engine::Command{engine::SetRainIntensity{3}}, {}, dir / "C");
   CHECK(c->simulation().observables().step == kAt);
   // B's journal says it is the branch side, then the line: a session or a rewind of B
   // replays B, not A.
