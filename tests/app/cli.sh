@@ -126,5 +126,21 @@ expect 5 "output folder busy is in use by another run (pid $holder)" -- "$bin" r
 kill -KILL "$holder"; wait "$holder" 2>/dev/null
 expect 0 "files written to busy/plots" -- "$bin" plot busy
 expect 0 "" -- "$bin" run sim1 --until 1 --out busy $small -q
+# Branches (issue 12): --branch-at T --branch CODE runs lanes A and B into OUT/A and OUT/B; up
+# to T they are the same run, byte for byte; B ran CODE there.
+expect 0 "" -- "$bin" run sim1 --until 1 --branch-at 0.5 --branch 'rain(0)' --out br $small -q
+if [ -f br/A/timeseries.csv ] && [ -f br/B/timeseries.csv ]; then
+  upto=$(awk -F, 'NR > 1 && $2 <= 0.5' br/A/timeseries.csv | wc -l)
+  cmp -s <(head -n "$((upto + 1))" br/A/timeseries.csv) <(head -n "$((upto + 1))" br/B/timeseries.csv) ||
+    { echo "FAIL: the lanes differ before the branch"; failures=$((failures + 1)); }
+  col=$(head -n 1 br/A/timeseries.csv | tr ',' '\n' | grep -n '^rain_intensity$' | cut -d: -f1)
+  [ "$(tail -n 1 br/B/timeseries.csv | cut -d, -f"$col")" = 0 ] && [ "$(tail -n 1 br/A/timeseries.csv | cut -d, -f"$col")" != 0 ] ||
+    { echo "FAIL: lane B's rain was not stopped (or lane A's was)"; failures=$((failures + 1)); }
+else
+  echo "FAIL: --branch-at wrote no br/A and br/B"; failures=$((failures + 1))
+fi
+expect 2 "needs --branch CODE" -- "$bin" run sim1 --until 1 --branch-at 0.5 --out brx
+expect 2 "branch:1: unexpected symbol" -- "$bin" run sim1 --until 1 --branch-at 0.5 --branch 'rain(' --out brx
+expect 2 "before the branch" -- "$bin" run sim1 --until 1 --branch-at 5 --branch 'rain(0)' --out bry $small -q
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

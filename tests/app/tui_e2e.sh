@@ -447,4 +447,38 @@ tm send-keys -t "$T" q
 for ((i = 0; i < 100; i++)); do [[ -s $WORK/status4 ]] && break; sleep 0.05; done
 [[ $(cat "$WORK/status4" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after N"
 pass "N runs to the next avalanche, watches it at 5x and pauses at its end with nothing moving"
+
+# Branches (issue 12): F forks lane B with the rain stopped; both slopes on screen with their own
+# status lines, a ':' line runs in both lanes, X closes B with its folder complete.
+{
+  echo '#!/usr/bin/env bash'
+  printf '%q ' "$BIN" sim1 --out "$WORK/out_branch" --seed 1
+  echo
+  echo "echo \$? > \"$WORK/status5\"; exec sleep 600"
+} >"$WORK/branch.sh"
+chmod +x "$WORK/branch.sh"
+tm respawn-pane -k -t "$T" "env -u NO_COLOR LC_ALL=C.UTF-8 TERM=tmux-256color $WORK/branch.sh"
+wait_for 'sim1.*RUNNING' 15
+sleep 0.5
+tm send-keys -t "$T" F
+wait_for 'lane B: rain stopped at t = ' 10
+wait_for 'A: as it was' 3
+wait_for 'B: rain stopped at t = ' 3
+screen | grep -Eq '└─ A .*I 1' || fail "lane A's status line does not show its rain"
+screen | grep -Eq '└─ B .*I 0 \(dry\)' || fail "lane B's status line does not show the rain stopped"
+[[ -f $WORK/out_branch.2/timeseries.csv ]] || fail "lane B writes no $WORK/out_branch.2"
+tm send-keys -t "$T" ':'
+tm send-keys -t "$T" -l "say('to both lanes')"
+tm send-keys -t "$T" Enter
+wait_for '\[B\] to both lanes' 3
+grep -q 'to both lanes' "$WORK/out_branch/log.txt" || fail "lane A did not run the ':' line"
+grep -q 'to both lanes' "$WORK/out_branch.2/log.txt" || fail "lane B did not run the ':' line"
+tm send-keys -t "$T" X
+wait_for 'lane B closed; its files are complete' 5
+grep -q '"status": "interrupted"' "$WORK/out_branch.2/run.json" || fail "closing lane B did not finish its run.json"
+wait_for '─ status ─' 3
+tm send-keys -t "$T" q
+for ((i = 0; i < 100; i++)); do [[ -s $WORK/status5 ]] && break; sleep 0.05; done
+[[ $(cat "$WORK/status5" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after a branch"
+pass "F forks lane B (rain stopped) with its own status and folder, ':' runs in both, X closes it"
 echo "PASS: tui end-to-end"
