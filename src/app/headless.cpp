@@ -103,6 +103,12 @@ void print_summary(const Runner& runner, std::ostream& out) {
 
 namespace {
 
+std::string clock_text(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", t);
+  return text;
+}
+
 // One lane of a headless run: the run itself, or after a fork its second lane ("B").
 struct Lane {
   Runner* runner = nullptr;
@@ -164,12 +170,12 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
         if (k == 0 && branch_pending && lane.more && o.rain_time >= branch.at) {
           branch_pending = false;
           add_lane(lane.runner->fork(LuaLine{branch.code}, {}, branch.out_dir),
-                   "from t = " + tui::format_number(o.rain_time) + ", --branch '" + branch.code + "'");
+                   "from t = " + clock_text(o.rain_time) + ", --branch '" + branch.code + "'");
         } else if (request && lanes.size() == 1 && lane.more) {
           add_lane(lane.runner->fork(*request),
                    "branch() " + (request->label.empty() ? std::string("call ") + std::to_string(request->ordinal)
                                                          : "'" + request->label + "'") +
-                       " from t = " + tui::format_number(o.rain_time));
+                       " from t = " + clock_text(o.rain_time));
         } else if (request && !refused) {
           refused = true;
           lane.runner->log(LogLine::Kind::kWarning,

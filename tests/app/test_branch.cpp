@@ -162,3 +162,36 @@ TEST_CASE("branch() in the scenario's start forks nothing and says why") {
   CHECK(said);
   CHECK(a.simulation().params().rain_intensity > 0);
 }
+
+// docs/classroom.md, "What if the rain had stopped just before?": N to the first avalanche of
+// sim1 (seed 1), E back to the step before it, F (the rain stopped there). The text promises:
+// lane B slides too, at the same moment, and then has far fewer avalanches by t = 1300.
+TEST_CASE("the classroom's what-if lesson: rain stopped just before the first avalanche") {
+#ifdef RAINSLIDE_SANITIZE_BUILD
+  SKIP("two full-size sim1 lanes to t = 1300: the Release build asserts the lesson");
+#endif
+  app::RunOptions o;
+  o.scenario = "sim1";
+  o.seed = 1;
+  o.until = 1300;
+  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  app::Runner run(o);
+  const app::RunSnapshot start = run.snapshot();
+  while (run.simulation().events().empty()) REQUIRE(run.step());
+  const std::int64_t started = run.simulation().observables().step;  // N stops here (and on)
+  auto a = run.restore(start, {}, started - 1);                       // E
+  const double fork_time = a->simulation().observables().rain_time;
+  CHECK(fork_time == Approx(977.23).margin(0.005));                   // as the text says
+  auto b = a->fork(app::Runner::Change{engine::Command{engine::SetRainIntensity{0}}});  // F
+  run_lanes(*a, *b);
+  const auto& ea = a->simulation().events();
+  const auto& eb = b->simulation().events();
+  REQUIRE(!ea.empty());
+  REQUIRE(!eb.empty());
+  CHECK(eb.front().trigger_time == Approx(ea.front().trigger_time).margin(0.05));  // same moment
+  CHECK(eb.size() * 3 < ea.size());  // "far fewer": 5 against 22 with seed 1
+  std::int64_t moved_a = 0, moved_b = 0;
+  for (const auto& e : ea) moved_a += e.particles;
+  for (const auto& e : eb) moved_b += e.particles;
+  CHECK(moved_b * 5 < moved_a);
+}

@@ -30,6 +30,7 @@ struct Run {
   std::vector<std::string> messages;
   std::vector<ExportRequest> exports;
   int pauses = 0;
+  int forks = 0;  // steps whose requests asked to fork (branch())
   bool stopped = false;
 
   explicit Run(const std::string& code, const std::string& chunk = "scenarios/test.lua",
@@ -52,6 +53,7 @@ struct Run {
     for (auto& m : r.messages) messages.push_back(m);
     for (auto& e : r.exports) exports.push_back(e);
     if (r.pause) ++pauses;
+    if (r.fork > 0) ++forks;
     if (r.stop) stopped = true;
   }
   // Steps until n steps are done or the script stops the run.

@@ -7,6 +7,7 @@
 //   -- (the test expects an avalanche)          at least one event by the end
 //   -- (the test expects no avalanche)          none
 //   -- (the test expects a pause)               the script paused the run
+//   -- (the test expects a fork)                a branch() call asked to fork
 //   -- (the test expects "TEXT")                a message of the run contains TEXT
 #include <algorithm>
 #include <fstream>
@@ -58,7 +59,7 @@ struct Markers {
   std::optional<std::string> typed_into;  // scenario name
   double typed_at = 0;
   std::vector<std::string> typed;         // the ':' lines
-  bool avalanche = false, no_avalanche = false, pause = false;
+  bool avalanche = false, no_avalanche = false, pause = false, fork = false;
   std::vector<std::string> messages;
 };
 
@@ -83,6 +84,8 @@ Markers read_markers(const std::string& code) {
       m.no_avalanche = true;
     } else if (line == "-- (the test expects a pause)") {
       m.pause = true;
+    } else if (line == "-- (the test expects a fork)") {
+      m.fork = true;
     } else if (line.rfind(says, 0) == 0) {
       const auto end = line.rfind("\")");
       REQUIRE(end != std::string::npos);
@@ -100,6 +103,7 @@ void check_outcome(const Run& run, const Markers& m) {
   if (m.avalanche) CHECK(!run.sim->events().empty());
   if (m.no_avalanche) CHECK(run.sim->events().empty());
   if (m.pause) CHECK(run.pauses > 0);
+  if (m.fork) CHECK(run.forks > 0);
   for (const auto& text : m.messages) {
     INFO("messages of the run: " << run.messages.size());
     bool said = false;
