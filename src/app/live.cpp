@@ -112,6 +112,8 @@ class LiveLoop {
     remember(runner.snapshot());  // the start: the oldest place '<' goes back to
     watched_mtime_ = mtime(options.scenario_file);
     note(tui::LogEntry::Kind::kInfo, "live view: ? for help, q to quit");
+    if (!runner.options().out_dir.empty())
+      note(tui::LogEntry::Kind::kInfo, "run folder: " + runner.options().out_dir.string());
     take_pause();  // the scenario's start may have failed or asked for a pause
   }
 

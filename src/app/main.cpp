@@ -1,6 +1,8 @@
 // rainslide: the live view, `run` (headless), `plot` (re-plot run folders), `params`.
 #include <unistd.h>
 
+#include <cstdlib>
+#include <ctime>
 #include <iomanip>
 #include <iostream>
 
@@ -27,6 +29,27 @@ constexpr double kSummaryHorizon = 1500;  // past the first avalanches of Sim 1 
 
 std::filesystem::path default_out_dir(const std::string& scenario) {
   return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
+}
+
+// The bare command's runs (the live view, or its headless fallback) go under the user's data
+// folder, time-stamped, never into the current folder (often a source checkout):
+// $XDG_DATA_HOME/rainslide/runs/<scenario>-YYYYMMDD-HHMMSS (~/.local/share/...); without a
+// home, runs/<scenario> as `rainslide run` does.
+std::filesystem::path live_out_dir(const std::string& scenario) {
+  std::filesystem::path base;
+  if (const char* data = std::getenv("XDG_DATA_HOME"); data && *data == '/') base = data;
+  else if (const char* home = std::getenv("HOME"); home && *home == '/')
+    base = std::filesystem::path(home) / ".local" / "share";
+  else return default_out_dir(scenario);
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const auto dir = base / "rainslide" / "runs" /
+                   (std::filesystem::path(scenario).stem().string() + "-" + stamp);
+  std::error_code ec;
+  return std::filesystem::exists(dir, ec) ? app::next_free_folder(dir) : dir;
 }
 
 // Builds a runner, turning each kind of failure into its message and exit status.
@@ -104,8 +127,10 @@ int main(int argc, char** argv) {
   if (!app::parse_command_line(argc, argv, request, exit_code)) return exit_code;
   request.run.lua_dir = app::find_lua_dir();
   request.run.version = app::version_string();
-  if (request.run.out_dir.empty() && request.mode != app::Mode::kPlot)
+  if (request.run.out_dir.empty() && request.mode == app::Mode::kRun)
     request.run.out_dir = default_out_dir(request.run.scenario);
+  if (request.run.out_dir.empty() && request.mode == app::Mode::kLive)
+    request.run.out_dir = live_out_dir(request.run.scenario);
 
   switch (request.mode) {
     case app::Mode::kParams: return print_params();
