@@ -57,7 +57,7 @@ void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
 
 }  // namespace
 
-std::string write_lane_comparison(const Runner& a, const Runner& b) {
+std::string write_lane_comparison(const Runner& a, const Runner& b, const std::string& what) {
   try {
     const std::vector<exporter::RunData> runs{exporter::read_run_folder(a.options().out_dir),
                                               exporter::read_run_folder(b.options().out_dir)};
@@ -67,7 +67,7 @@ std::string write_lane_comparison(const Runner& a, const Runner& b) {
     options.out_dir = dir.parent_path() == b.options().out_dir.parent_path() && dir.filename() == "A"
                           ? dir.parent_path() / "comparison"
                           : dir / "comparison";
-    const exporter::PlotReport report = exporter::write_comparison(runs, {"lane A", "lane B"}, options);
+    const exporter::PlotReport report = exporter::write_comparison(runs, {"lane A", "lane B (" + what + ")"}, options);
     return "comparison: " + std::to_string(report.written.size()) + " files in " +
            options.out_dir.string();
   } catch (const std::exception& error) {
@@ -114,6 +114,7 @@ struct Lane {
   Runner* runner = nullptr;
   std::unique_ptr<Runner> owned;  // B's (A is the caller's)
   char tag = 'A';
+  std::string what;               // B: how it differs
   std::size_t log_printed = 0;    // sequence number of the next line to print
   bool more = true;
 };
@@ -127,7 +128,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
   std::vector<Lane> lanes;
-  lanes.push_back({&runner, nullptr, 'A'});
+  lanes.push_back({&runner, nullptr, 'A', ""});
   bool tagged = branch.at >= 0;  // lines carry their lane's tag once there are (or will be) two
   bool branch_pending = branch.at >= 0;
   bool refused = false;  // a second fork was refused (said once)
@@ -151,7 +152,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   auto add_lane = [&](std::unique_ptr<Runner> lane, const std::string& what) {
     lane->log(LogLine::Kind::kInfo, "lane B: " + what + "; its files in " +
                                         lane->options().out_dir.string());
-    Lane b{lane.get(), std::move(lane), 'B'};
+    Lane b{lane.get(), std::move(lane), 'B', what};
     // (The replay's own lines are details, for B's log.txt only.)
     lanes.push_back(std::move(b));
     tagged = true;
@@ -170,7 +171,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
         if (k == 0 && branch_pending && lane.more && o.rain_time >= branch.at) {
           branch_pending = false;
           add_lane(lane.runner->fork(LuaLine{branch.code}, {}, branch.out_dir),
-                   "from t = " + clock_text(o.rain_time) + ", --branch '" + branch.code + "'");
+                   branch.code + " from t = " + clock_text(o.rain_time));
         } else if (request && lanes.size() == 1 && lane.more) {
           add_lane(lane.runner->fork(*request),
                    "branch() " + (request->label.empty() ? std::string("call ") + std::to_string(request->ordinal)
@@ -220,7 +221,8 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   }
   if (plots && lanes.size() == 2 && !runner.options().out_dir.empty() &&
       !lanes[1].runner->options().out_dir.empty())
-    out << escape_controls(write_lane_comparison(*lanes[0].runner, *lanes[1].runner)) << '\n';
+    out << escape_controls(write_lane_comparison(*lanes[0].runner, *lanes[1].runner, lanes[1].what))
+        << '\n';
   // The worst of the lanes: an output failure first, then A's status, then B's.
   for (const Lane& lane : lanes)
     if (!lane.runner->output_error().empty()) return kExitOutput;  // the reason is in the log

@@ -23,8 +23,8 @@ struct BranchPlan {
 int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
                  const BranchPlan& branch = {});
 // Comparison plots of two lanes' folders (DIR/comparison for DIR/A and DIR/B, else under A's
-// folder); returns a line saying where they went or why not. Never throws.
-std::string write_lane_comparison(const Runner& a, const Runner& b);
+// folder), lane B labelled with `what` differs; returns a line saying where they went or why not. Never throws.
+std::string write_lane_comparison(const Runner& a, const Runner& b, const std::string& what);
 
 // Exit status for a finished run.
 int exit_code_for(RunStatus status);
