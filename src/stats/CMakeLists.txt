@@ -4,6 +4,7 @@ add_library(rainslide_stats
   validation.cpp
   descriptive.cpp
   normal.cpp
+  student_t.cpp
   least_squares.cpp
   optimize.cpp
   histogram.cpp
