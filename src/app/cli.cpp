@@ -165,6 +165,29 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
                "in another format: cd OUT && gnuplot -e 'term=\"svg\"' NAME.gp (or \"pdfcairo\");\n"
                "another clock or a log energy axis: gnuplot -e 'clock=\"rain\"; logy=1' energy.gp.");
 
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "run a scenario over a grid of parameter values and seeds (docs/sweeps.md)");
+  SweepRequest& sw = request.sweep;
+  sweep->add_option("scenario", sw.scenario, "preset or scenario file (.lua)");
+  sweep->add_option("--vary", sw.vary,
+                    "NAME=FROM:TO:STEP (TO included when on the grid) or NAME=v1,v2,... (repeatable)")
+      ->type_name("SPEC");
+  sweep->add_option("--seeds", sw.seeds, "seeds: 1..20, 1,4,9 or 7")->capture_default_str();
+  sweep->add_option("--until,-t", sw.until, "horizon on the rain clock [time] (default: the scenario's)")
+      ->check(finite_positive());
+  sweep->add_option("--set", sw.sets, "a parameter for every point: --set slope_angle=40 (repeatable)")
+      ->type_name("KEY=VALUE");
+  sweep->add_option("--reading,-r", sw.reading, "how the paper's numbers are read (as for run)")
+      ->check(CLI::IsMember(engine::reading_names()));
+  sweep->add_option("--jobs,-j", sw.jobs, "runs at once (default: every core)")->check(positive_integer());
+  sweep->add_option("--out,-o", sw.out_dir, "the sweep folder: runs/, logs/, sweep.csv, plots/")
+      ->required()
+      ->check(not_empty());
+  sweep->add_flag("--emit", sw.emit,
+                  "write the points as commands.txt (GNU Parallel) and slurm.sh (sbatch) instead");
+  sweep->add_flag("--collect", sw.collect,
+                  "build sweep.csv and the plots from the folders in --out; list the missing points");
+
   app.add_subcommand("params", "list every parameter with its unit, default and meaning");
   app.require_subcommand(0, 1);
 
@@ -183,6 +206,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       request = run_request;
     } else if (plot->parsed()) {
       request.mode = Mode::kPlot;
+    } else if (sweep->parsed()) {
+      request.mode = Mode::kSweep;
     } else if (app.got_subcommand("params")) {
       request.mode = Mode::kParams;
     } else {

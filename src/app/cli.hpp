@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/runner.hpp"
+#include "app/sweep.hpp"
 
 namespace rainslide::app {
 
@@ -18,7 +19,7 @@ inline constexpr int kExitNumerical = 4;     // the engine could not integrate a
 inline constexpr int kExitOutput = 5;        // an output folder or file could not be written
 inline constexpr int kExitInterrupted = 130; // Ctrl-C
 
-enum class Mode { kLive, kRun, kPlot, kParams };
+enum class Mode { kLive, kRun, kPlot, kParams, kSweep };
 
 struct CliRequest {
   Mode mode = Mode::kLive;
@@ -30,6 +31,7 @@ struct CliRequest {
   std::filesystem::path plot_out;              // plot: where (default DIR/plots or FIRST/comparison)
   bool plot_log_energy = false;                // plot: kinetic energy on a log axis
   std::string plot_clock = "dynamics";         // plot: time axis of the time series
+  SweepRequest sweep;                          // sweep: the points and where they go
   double branch_at = -1;                       // [time] fork a lane B at this rain time; < 0: none
   std::string branch_code;                     // the Lua line lane B runs there
 };

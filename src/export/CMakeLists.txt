@@ -14,6 +14,7 @@ add_library(rainslide_export
   plots_positions.cpp
   plots_aftershocks.cpp
   plots.cpp
+  sweep_summary.cpp
   # --- run writer side ---
   run_writer.cpp
   folder_lock.cpp

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# `rainslide sweep` as a user meets it: a local sweep, resume, refusals, the same points under GNU
+# Parallel and a Slurm array (run by hand), collect, byte-identical points. Usage: sweep.sh RAINSLIDE
+set -u
+bin=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work"
+failures=0
+passes=0
+check() {  # check DESCRIPTION -- test command...
+  local what=$1
+  shift 2
+  if "$@"; then echo "ok: $what"; passes=$((passes + 1)); else echo "FAIL: $what"; failures=$((failures + 1)); fi
+}
+expect() {  # expect STATUS PATTERN -- command...
+  local want=$1 pattern=$2
+  shift 3
+  local out status
+  out=$("$@" 2>&1 </dev/null)
+  status=$?
+  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
+    echo "FAIL: $* -> status $status (want $want), output:"; echo "$out" | head -8
+    failures=$((failures + 1))
+  else
+    echo "ok: $* -> $status"
+    passes=$((passes + 1))
+  fi
+}
+# sweep.csv without its wall-time column (the last): what must not depend on how points ran.
+table() { cut -d, -f1-16 "$1"; }
+small=(--set grid_nx=4 --set grid_ny=4 --until 3)
+plan=(sim1 --vary slope_angle=20:24:2 --vary rain_intensity=1,2 --seeds 1..2 "${small[@]}")
+
+# 3 slopes x 2 intensities x 2 seeds, two at a time.
+expect 0 "sweep.csv: 12 points, 12 completed, 0 failed, 0 missing" -- "$bin" sweep "${plan[@]}" --jobs 2 --out s
+check "sweep.csv has a header and 12 rows" -- test "$(wc -l < s/sweep.csv)" -eq 13
+check "every point's run.json says completed" -- test "$(grep -l '"status": "completed"' s/runs/*/run.json | wc -l)" -eq 12
+check "the TO of 20:24:2 is included and the seeds vary last" -- \
+  test "$(sed -n 2p s/sweep.csv | cut -d, -f1)" = "slope_angle=20_rain_intensity=1_seed=1" -a \
+       "$(sed -n 13p s/sweep.csv | cut -d, -f1)" = "slope_angle=24_rain_intensity=2_seed=2"
+check "a plot per figure and varied parameter, with its script" -- \
+  test -f s/plots/final_min_fs_vs_slope_angle.gp -a -f s/plots/final_min_fs_vs_rain_intensity.dat
+
+# Resume: nothing to do the second time; a point whose folder is unfinished runs again.
+expect 0 "12 of 12 points already complete: skipped" -- "$bin" sweep "${plan[@]}" --jobs 2 --out s
+rm s/runs/slope_angle=22_rain_intensity=2_seed=1/run.json
+expect 0 "11 of 12 points already complete: skipped" -- "$bin" sweep "${plan[@]}" --jobs 2 --out s
+check "the re-run point completed" -- test -f s/runs/slope_angle=22_rain_intensity=2_seed=1/run.json
+
+# The table does not depend on --jobs.
+expect 0 "12 completed" -- "$bin" sweep "${plan[@]}" --jobs 1 --out s1
+check "sweep.csv is the same with --jobs 1 and --jobs 2 (wall time aside)" -- cmp -s <(table s/sweep.csv) <(table s1/sweep.csv)
+
+# Refusals: another plan in the same folder, bad specifications, a second sweep at once.
+expect 2 "holds another sweep" -- "$bin" sweep sim1 --vary slope_angle=30,31 "${small[@]}" --out s
+expect 2 "slope_angel" -- "$bin" sweep sim1 --vary slope_angel=1,2 "${small[@]}" --out bad
+expect 2 "TO must not be below FROM" -- "$bin" sweep sim1 --vary slope_angle=5:1:1 "${small[@]}" --out bad
+expect 2 "is not a whole number" -- "$bin" sweep sim1 --vary slope_angle=20 --seeds 1..x "${small[@]}" --out bad
+expect 2 "parameter mass" -- "$bin" sweep sim1 --vary mass=-1,1 "${small[@]}" --out bad
+"$bin" sweep sim1 --vary slope_angle=20 --seeds 1..4 --until 3000 --jobs 1 --out busy >/dev/null 2>&1 &
+holder=$!
+for _ in $(seq 100); do [ -s busy/.lock ] && break; sleep 0.05; done
+expect 5 "in use by another run (pid $holder)" -- "$bin" sweep sim1 --vary slope_angle=20 --seeds 1..4 --until 3000 --out busy
+# Ctrl-C (SIGINT): the point in flight stops, exit 130; the same command goes on later.
+kill -INT "$holder"
+wait "$holder"
+check "an interrupted sweep exits 130" -- test $? -eq 130
+check "an interrupted sweep still writes sweep.csv" -- test -f busy/sweep.csv
+
+# The same points emitted: GNU Parallel runs them, --collect builds the same table.
+expect 0 "12 points in e/commands.txt" -- "$bin" sweep "${plan[@]}" --out e --emit
+check "commands.txt has one absolute command per point" -- test "$(grep -c "^$(cd "$(dirname "$bin")" && pwd)/rainslide run " e/commands.txt)" -eq 12
+expect 1 "12 points still missing" -- "$bin" sweep --collect --out e
+if command -v parallel >/dev/null; then
+  (cd / && parallel --will-cite --jobs 2 < "$work/e/commands.txt")  # from another directory
+  check "GNU Parallel ran every point" -- test "$(grep -l '"status": "completed"' e/runs/*/run.json | wc -l)" -eq 12
+  expect 0 "12 completed, 0 failed, 0 missing" -- "$bin" sweep --collect --out e
+  check "the table under GNU Parallel is the local sweep's" -- cmp -s <(table s/sweep.csv) <(table e/sweep.csv)
+else
+  echo "FAIL: GNU Parallel is not installed (tools/install-deps.sh installs it)"; failures=$((failures + 1))
+fi
+# A point's files are byte-identical whether the sweep ran it or it ran alone.
+p=slope_angle=24_rain_intensity=1_seed=2
+line=$(grep -n "/runs/$p " e/commands.txt | cut -d: -f1)
+sed -n "${line}p" e/commands.txt | sed "s#$work/e/runs/$p#$work/alone#" > alone.sh
+bash alone.sh >/dev/null 2>&1
+for f in timeseries.csv events.csv triggers.csv particles.csv; do
+  check "$f of $p alone equals the sweep's" -- cmp -s alone/$f s/runs/$p/$f
+done
+
+# The Slurm script: valid bash, and its tasks run the points when SLURM_ARRAY_TASK_ID is set.
+expect 0 "points in f/commands.txt" -- "$bin" sweep sim1 --vary slope_angle=20,22 "${small[@]}" --out f --emit
+check "slurm.sh is valid bash with an array of 2" -- bash -n f/slurm.sh
+check "slurm.sh asks for --array=1-2" -- grep -q '^#SBATCH --array=1-2$' f/slurm.sh
+for task in 1 2; do SLURM_ARRAY_TASK_ID=$task bash f/slurm.sh >/dev/null 2>&1; done
+expect 0 "2 completed, 0 failed, 0 missing" -- "$bin" sweep --collect --out f
+check "a task id beyond the array is refused" -- bash -c "! SLURM_ARRAY_TASK_ID=3 bash f/slurm.sh 2>/dev/null"
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
