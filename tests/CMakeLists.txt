@@ -48,3 +48,7 @@ add_test(NAME "app: paper reproduction (reading x claim table)"
          WORKING_DIRECTORY "${RAINSLIDE_SOURCE_DIR}")
 set_tests_properties("app: paper reproduction (reading x claim table)" PROPERTIES
   TIMEOUT 900 SKIP_RETURN_CODE 77)
+add_test(NAME "app: docs/sweeps.md examples"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_docs.sh" $<TARGET_FILE:rainslide>
+                 "${RAINSLIDE_SOURCE_DIR}" ${reproduction_mode})
+set_tests_properties("app: docs/sweeps.md examples" PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)

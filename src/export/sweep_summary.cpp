@@ -172,6 +172,8 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
                       "t-interval (t_{0.975, n-1} s / sqrt(n); NaN for one seed), seeds used");
       std::string cmd;
       std::vector<std::pair<double, double>> eq18;
+      // The data's extent: gnuplot warns about (and guesses at) an axis with no width.
+      double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
       int line = 0;
       for (const auto& [group, by_value] : groups) {
         DatBlock block;
@@ -187,6 +189,11 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
           }
           const stats::MeanInterval m = stats::mean_interval(values);
           if (m.n == 0) continue;
+          x_lo = std::min(x_lo, x);
+          x_hi = std::max(x_hi, x);
+          const double half = std::isnan(m.half_width) ? 0.0 : m.half_width;
+          y_lo = std::min(y_lo, m.mean - half);
+          y_hi = std::max(y_hi, m.mean + half);
           block.columns[0].values.push_back(x);
           block.columns[1].values.push_back(m.mean);
           block.columns[2].values.push_back(std::isnan(m.half_width) ? 0.0 : m.half_width);
@@ -221,7 +228,15 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
       plot.setup.push_back("set xlabel " + gp_quote(parameter));
       plot.setup.push_back("set ylabel " + gp_quote(axis));
       plot.setup.push_back("set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05");
-      plot.setup.push_back("set key top left");
+      plot.setup.push_back("set key top right");
+      const auto widen = [&](const char* axis, double lo, double hi) {
+        if (hi - lo > 1e-12 * std::max(1.0, std::abs(hi))) return;
+        const double d = std::max(1.0, std::abs(hi) * 0.1);
+        plot.setup.push_back(std::string("set ") + axis + "range [" + format_number(lo - d) + ":" +
+                             format_number(hi + d) + "]");
+      };
+      widen("x", x_lo, x_hi);
+      widen("y", y_lo, y_hi);
       plot.plot_command = cmd;
       sink.emit(std::move(plot));
     }
