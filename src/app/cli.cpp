@@ -172,7 +172,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   sweep->add_option("--vary", sw.vary,
                     "NAME=FROM:TO:STEP (TO included when on the grid) or NAME=v1,v2,... (repeatable)")
       ->type_name("SPEC");
-  sweep->add_option("--seeds", sw.seeds, "seeds: 1..20, 1,4,9 or 7")->capture_default_str();
+  sweep->add_option("--seeds", sw.seeds, "seeds: 1..20, 1,4,9 or 7 (default 1)");
   sweep->add_option("--until,-t", sw.until, "horizon on the rain clock [time] (default: the scenario's)")
       ->check(finite_positive());
   sweep->add_option("--set", sw.sets, "a parameter for every point: --set slope_angle=40 (repeatable)")

@@ -135,7 +135,9 @@ int main(int argc, char** argv) {
   switch (request.mode) {
     case app::Mode::kParams: return print_params();
     case app::Mode::kPlot: return plot_folders(request);
-    case app::Mode::kSweep: return app::run_sweep_command(request.sweep, std::cout, std::cerr);
+    case app::Mode::kSweep:
+      request.sweep.lua_dir = request.run.lua_dir;
+      return app::run_sweep_command(request.sweep, std::cout, std::cerr);
     case app::Mode::kRun: {
       app::BranchPlan branch;
       if (request.branch_at >= 0) {  // both lanes inside OUT

@@ -15,6 +15,8 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <variant>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -30,6 +32,7 @@
 #include "export/folder_lock.hpp"
 #include "export/run_folder.hpp"
 #include "export/run_writer.hpp"
+#include "script/scenario.hpp"
 
 extern char** environ;
 
@@ -95,6 +98,7 @@ Json plan_json(const SweepPlan& plan) {
   j["until"] = plan.until;
   j["sets"] = plan.sets;
   j["reading"] = plan.reading;
+  j["sweep_file"] = plan.sweep_file;
   Json axes = Json::array();
   for (const auto& a : plan.axes) axes.push_back({{"name", a.name}, {"values", a.values}});
   j["vary"] = axes;
@@ -119,6 +123,7 @@ SweepPlan plan_from_json(const Json& j, const std::filesystem::path& file) {
     plan.until = j.at("until").get<double>();
     plan.sets = j.at("sets").get<std::vector<std::string>>();
     plan.reading = j.at("reading").get<std::string>();
+    plan.sweep_file = j.value("sweep_file", std::string());
     for (const auto& a : j.at("vary")) plan.axes.push_back({a.at("name"), a.at("values")});
     plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
     for (const auto& p : j.at("points")) {
@@ -153,10 +158,49 @@ int exit_code_of(const std::string& status) {
   return kExitFailure;
 }
 
+// What a sweep file's summary(run) sees of a run folder.
+script::RunDigest digest(const exporter::RunData& data, const exporter::RunFigures& figures) {
+  script::RunDigest d;
+  for (const auto& name : exporter::figure_names()) d.figures.emplace_back(name, exporter::figure(figures, name));
+  if (data.info)
+    for (const auto& [name, value] : data.info->params)
+      if (const auto* number = std::get_if<engine::Real>(&value)) d.params.emplace_back(name, *number);
+  if (!data.timeseries.empty()) {
+    const auto& r = data.timeseries.back();
+    d.final = {{"t", r.rain_time},           {"dynamics_time", r.dynamics_time},
+               {"kinetic_energy", r.kinetic_energy}, {"moving", r.moving},
+               {"triggered", static_cast<double>(r.triggered)}, {"left", r.left},
+               {"on_slope", r.on_slope},    {"total_water", r.total_water},
+               {"runoff", r.runoff},        {"mean_saturation", r.mean_saturation},
+               {"mean_pore_pressure_ratio", r.mean_pore_pressure_ratio},
+               {"min_factor_of_safety", r.min_factor_of_safety}};
+  }
+  d.events = data.events;
+  d.triggers = data.triggers;
+  for (const auto& p : data.particles) {
+    d.x.push_back(p.x);
+    d.y.push_back(p.y);
+    d.x0.push_back(p.x0);
+    d.y0.push_back(p.y0);
+  }
+  return d;
+}
+
+// The sweep file of a plan, loaded for its summary(run) (none: nullptr).
+std::unique_ptr<script::Scenario> load_summary(const SweepPlan& plan, const std::filesystem::path& lua_dir) {
+  if (plan.sweep_file.empty()) return nullptr;
+  script::ScenarioOptions options;
+  options.lua_dir = lua_dir;
+  auto file = script::Scenario::load(plan.sweep_file, options);
+  if (!file->sweep_spec() || !file->sweep_spec()->has_summary) return nullptr;
+  return file;
+}
+
 // The point's outcome from its folder: "completed" only when run.json (written last, renamed
 // into place) says so; "missing" when the folder or its run.json is absent; "incomplete" for a
 // run.json that still says "running" (the run was killed).
-void read_point(const std::filesystem::path& dir, SweepPoint& point) {
+void read_point(const std::filesystem::path& dir, SweepPoint& point,
+                script::Scenario* summary = nullptr) {
   const auto folder = dir / "runs" / point.name;
   point.status = "missing";
   point.exit_code = -1;
@@ -181,7 +225,9 @@ void read_point(const std::filesystem::path& dir, SweepPoint& point) {
   point.exit_code = exit_code_of(point.status);
   point.reason = j.value("message", std::string());
   try {
-    point.figures = exporter::run_figures(exporter::read_run_folder(folder));
+    const exporter::RunData data = exporter::read_run_folder(folder);
+    point.figures = exporter::run_figures(data);
+    if (summary && point.status == "completed") point.extra = summary->summarize(digest(data, point.figures));
   } catch (const std::exception& e) {
     point.reason += (point.reason.empty() ? "" : "; ") + std::string(e.what());
   }
@@ -198,11 +244,13 @@ std::string duration_text(double seconds) {
 }
 
 // sweep.csv and plots/ from every point's folder; returns how many points are not complete.
-std::size_t summarize(const std::filesystem::path& dir, const SweepPlan& plan, std::ostream& out) {
+std::size_t summarize(const std::filesystem::path& dir, const SweepPlan& plan,
+                      const std::filesystem::path& lua_dir, std::ostream& out) {
   std::vector<SweepPoint> points = plan.points;
   std::size_t missing = 0, failed = 0;
+  const std::unique_ptr<script::Scenario> summary = load_summary(plan, lua_dir);
   for (auto& p : points) {
-    read_point(dir, p);
+    read_point(dir, p, summary.get());
     missing += p.status == "missing" || p.status == "incomplete";
     failed += p.exit_code > 0;
   }
@@ -356,7 +404,7 @@ int run_local(const SweepRequest& request, const SweepPlan& plan, std::ostream& 
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "ran " << done << " points in " << duration_text(wall) << " with " << jobs << " job"
       << (jobs == 1 ? "" : "s") << "\n";
-  summarize(dir, plan, out);
+  summarize(dir, plan, request.lua_dir, out);
   if (g_sweep_signal) {
     err << "interrupted: the points in flight will run again; the same command goes on from here\n";
     return kExitInterrupted;
@@ -419,7 +467,7 @@ int collect(const SweepRequest& request, std::ostream& out, std::ostream& err) {
   }
   const SweepPlan plan = plan_from_json(j, file);
   const exporter::FolderLock lock(request.out_dir);
-  const std::size_t missing = summarize(request.out_dir, plan, out);
+  const std::size_t missing = summarize(request.out_dir, plan, request.lua_dir, out);
   if (missing == 0) return kExitOk;
   std::vector<SweepPoint> points = plan.points;
   std::string names;
@@ -523,7 +571,7 @@ SweepPlan make_plan(const SweepRequest& request) {
       if (other.name == axis.name) throw std::invalid_argument("--vary " + axis.name + " given twice");
     plan.axes.push_back(std::move(axis));
   }
-  plan.seeds = parse_seeds(request.seeds);
+  plan.seeds = parse_seeds(request.seeds.empty() ? "1" : request.seeds);
   // The product, each combination checked as the run will check it.
   std::vector<std::size_t> index(plan.axes.size(), 0);
   std::size_t total = plan.seeds.size();
@@ -575,14 +623,47 @@ std::vector<std::string> point_command(const SweepPlan& plan, const SweepPoint& 
   return c;
 }
 
-int run_sweep_command(const SweepRequest& request, std::ostream& out, std::ostream& err) {
+SweepRequest with_sweep_file(SweepRequest request, std::string& sweep_file) {
+  sweep_file.clear();
+  const std::string& s = request.scenario;
+  if (s.size() <= 4 || s.substr(s.size() - 4) != ".lua" || !std::filesystem::is_regular_file(s)) return request;
+  script::ScenarioOptions options;
+  options.lua_dir = request.lua_dir;
+  const auto file = script::Scenario::load(s, options);
+  if (!file->sweep_spec()) return request;  // a scenario
+  const script::SweepSpec& spec = *file->sweep_spec();
+  sweep_file = std::filesystem::canonical(s).string();
+  std::string scenario = spec.scenario;
+  if (scenario.size() > 4 && scenario.substr(scenario.size() - 4) == ".lua" &&
+      std::filesystem::path(scenario).is_relative())
+    scenario = (std::filesystem::path(sweep_file).parent_path() / scenario).string();
+  request.scenario = scenario;
+  std::vector<std::string> vary = spec.vary;
+  vary.insert(vary.end(), request.vary.begin(), request.vary.end());
+  request.vary = vary;
+  if (request.seeds.empty()) request.seeds = spec.seeds;
+  if (request.until <= 0) request.until = spec.horizon;
+  if (request.reading.empty()) request.reading = spec.reading;
+  std::vector<std::string> sets = spec.sets;
+  sets.insert(sets.end(), request.sets.begin(), request.sets.end());
+  request.sets = sets;
+  return request;
+}
+
+int run_sweep_command(const SweepRequest& given, std::ostream& out, std::ostream& err) {
   try {
-    if (request.out_dir.empty()) throw std::invalid_argument("sweep: --out DIR is required");
-    if (request.collect) return collect(request, out, err);
-    if (request.scenario.empty()) throw std::invalid_argument("sweep: a scenario is required (a preset or a .lua file)");
-    const SweepPlan plan = make_plan(request);
+    if (given.out_dir.empty()) throw std::invalid_argument("sweep: --out DIR is required");
+    if (given.collect) return collect(given, out, err);
+    if (given.scenario.empty()) throw std::invalid_argument("sweep: a scenario is required (a preset or a .lua file)");
+    std::string sweep_file;
+    const SweepRequest request = with_sweep_file(given, sweep_file);
+    SweepPlan plan = make_plan(request);
+    plan.sweep_file = sweep_file;
     if (request.emit) return emit(request, plan, out);
     return run_local(request, plan, out, err);
+  } catch (const script::ScriptError& e) {
+    err << "rainslide sweep: " << escape_controls(e.what()) << '\n';
+    return kExitScriptError;
   } catch (const std::invalid_argument& e) {
     err << "rainslide sweep: " << escape_controls(e.what()) << '\n';
     return kExitUsage;

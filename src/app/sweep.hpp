@@ -17,7 +17,7 @@ namespace rainslide::app {
 struct SweepRequest {
   std::string scenario;                 // a preset or a .lua file
   std::vector<std::string> vary;        // NAME=FROM:TO:STEP or NAME=v1,v2,... (repeatable)
-  std::string seeds = "1";              // "1..20", "1,4,9" or "7"
+  std::string seeds;                    // "1..20", "1,4,9" or "7"; "": the sweep file's, or 1
   double until = -1;                    // [time] rain clock; < 0: the scenario's
   std::vector<std::string> sets;        // --set KEY=VALUE, the same for every point
   std::string reading;                  // --reading, or "" for the scenario's
@@ -25,6 +25,7 @@ struct SweepRequest {
   std::filesystem::path out_dir;        // the sweep folder (runs/, logs/, sweep.csv, plots/)
   bool emit = false;                    // write the command list and a Slurm script instead
   bool collect = false;                 // build sweep.csv and the plots from out_dir's folders
+  std::filesystem::path lua_dir;        // the app's Lua library, for a sweep file's require
 };
 
 // One varied parameter and its values, as the runs get them (text, so a value is exactly what
@@ -43,6 +44,7 @@ struct SweepPlan {
   std::vector<SweepAxis> axes;
   std::vector<std::uint64_t> seeds;
   std::vector<exporter::SweepPoint> points;  // the product, the last axis fastest, seeds last
+  std::string sweep_file;               // the sweep file (absolute) whose summary(run) adds figures
 };
 
 // "35:45:5" -> 35, 40, 45 (TO included when on the grid, to 1e-9 of STEP); "a,b,c" -> a, b, c.
@@ -50,6 +52,11 @@ struct SweepPlan {
 SweepAxis parse_axis(const std::string& spec);
 // "1..20", "1,4,9", "7". Throws std::invalid_argument.
 std::vector<std::uint64_t> parse_seeds(const std::string& spec);
+// A sweep file (a .lua whose top level calls sweep{}) fills in what the command line left out:
+// its vary first, then the command line's; its seeds, horizon, reading unless given; its set{}
+// before the command line's --set. A plain scenario file or a preset is left as it is. Throws
+// script::ScriptError (the file fails) or std::invalid_argument.
+SweepRequest with_sweep_file(SweepRequest request, std::string& sweep_file);
 // Checks every point's parameters (names, values, the engine's rules) before anything runs.
 // Throws std::invalid_argument naming the point and the parameter.
 SweepPlan make_plan(const SweepRequest& request);

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <system_error>
+#include <tuple>
 
 #include "engine/analytic.hpp"
 #include "export/dat_file.hpp"
@@ -114,8 +115,25 @@ RunFigures run_figures(const RunData& run) {
   return f;
 }
 
+namespace {
+std::vector<std::string> extra_names(const std::vector<SweepPoint>& points) {
+  std::set<std::string> names;
+  for (const auto& p : points)
+    for (const auto& [name, value] : p.extra) names.insert(name);
+  return {names.begin(), names.end()};
+}
+
+double value_of(const SweepPoint& p, const std::string& name, bool extra) {
+  if (!extra) return figure(p.figures, name);
+  for (const auto& [k, v] : p.extra)
+    if (k == name) return v;
+  return RunFigures::kNone;
+}
+}  // namespace
+
 void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::string>& varied,
                      const std::vector<SweepPoint>& points) {
+  const std::vector<std::string> extras = extra_names(points);
   const std::filesystem::path temporary = file.string() + ".tmp";
   {
     std::ofstream out(temporary);
@@ -124,6 +142,7 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::s
     for (const auto& name : varied) out << ',' << name;
     out << ",seed,status,exit_code,reason";
     for (const auto& name : kFigures) out << ',' << name;
+    for (const auto& name : extras) out << ',' << csv_text(name);
     out << '\n';
     for (const SweepPoint& p : points) {
       out << csv_text(p.name);
@@ -135,6 +154,7 @@ void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::s
       }
       out << ',' << p.seed << ',' << p.status << ',' << p.exit_code << ',' << csv_text(p.reason);
       for (const auto& name : kFigures) out << ',' << format_number(figure(p.figures, name));
+      for (const auto& name : extras) out << ',' << format_number(value_of(p, name, true));
       out << '\n';
     }
     out.flush();
@@ -150,8 +170,11 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
   detail::PlotSink sink(options);
   std::size_t completed = 0;
   for (const auto& p : points) completed += p.status == "completed";
+  std::vector<std::tuple<std::string, std::string, bool>> plotted;
+  for (const auto& [name, axis] : kPlotted) plotted.emplace_back(name, axis, false);
+  for (const auto& name : extra_names(points)) plotted.emplace_back(name, name + " (summary)", true);
   for (const std::string& parameter : varied) {
-    for (const auto& [name, axis] : kPlotted) {
+    for (const auto& [name, axis, extra] : plotted) {
       // Groups: one curve per combination of the other varied parameters' values.
       std::map<std::string, std::map<double, std::vector<const SweepPoint*>>> groups;
       for (const SweepPoint& p : points) {
@@ -182,7 +205,7 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
         for (const auto& [x, at] : by_value) {
           std::vector<double> values;
           for (const SweepPoint* p : at) {
-            values.push_back(figure(p->figures, name));
+            values.push_back(value_of(*p, name, extra));
             if (name == "first_trigger_time" && parameter == "slope_angle" &&
                 std::isfinite(p->figures.eq18_trigger_time))
               eq18.emplace_back(x, p->figures.eq18_trigger_time);

@@ -42,6 +42,7 @@ struct SweepPoint {
   int exit_code = -1;              // as `rainslide run` exits with that status; -1 when missing
   std::string reason;              // run.json's message when it did not complete
   RunFigures figures;
+  std::vector<std::pair<std::string, double>> extra;  // a sweep file's summary(run), by name
 };
 
 // The summary figures' names, in sweep.csv's order (after point, the parameters, seed, status,
@@ -49,7 +50,8 @@ struct SweepPoint {
 const std::vector<std::string>& figure_names();
 double figure(const RunFigures& f, const std::string& name);
 
-// sweep.csv: a header, then one row per point in the given order. Throws OutputError.
+// sweep.csv: a header, then one row per point in the given order; the points' extra figures
+// follow the built-in ones, one column per name any point has (sorted). Throws OutputError.
 void write_sweep_csv(const std::filesystem::path& file, const std::vector<std::string>& varied,
                      const std::vector<SweepPoint>& points);
 

@@ -24,6 +24,11 @@ void push_api_object(lua_State* L, const char* name, const luaL_Reg* methods,
 // raw.fields("state" | "clock"): every field of that object as {name, value} pairs, for the
 // prelude's formatter of ':' line results.
 int l_fields(lua_State* L);
+// A sweep file's summary(run): pushes `run` as a table; reads the returned table at the top
+// into figures (string keys, finite numbers; anything else raises naming the key).
+void push_run_digest(lua_State* L, Context& c, const RunDigest& run);
+int read_summary(lua_State* L, Context& c, std::vector<std::pair<std::string, double>>& figures);
+void open_sweep_api(lua_State* L, int base);  // sweep
 // The number of events that have ended (all but an ongoing last one).
 std::size_t ended_events(const std::vector<engine::EventRecord>& events);
 

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -134,6 +135,8 @@ struct Context {
   engine::Simulation* sim = nullptr;  // only during attach/after_step/run_line
   StepRequests pending;
   std::vector<BookmarkInfo> bookmarks;  // the app's, plus snapshot() calls not yet taken
+  std::optional<SweepSpec> sweep;       // sweep{} of a sweep file
+  int sweep_summary_ref = LUA_NOREF;    // its summary function
   int branch_calls = 0;                 // branch(fn) calls so far (their ordinals: 1, 2, ...)
   std::vector<int> branch_sides;        // ordinals this run is the branch side of
   std::vector<Timer> timers;

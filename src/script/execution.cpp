@@ -42,6 +42,11 @@ int l_invoke(lua_State* L) {
       lua_rawgeti(L, LUA_REGISTRYINDEX, task->ref);
       return paint_now(L, c, task->field, lua_gettop(L));
     }
+    case TaskKind::kSummary:
+      lua_rawgeti(L, LUA_REGISTRYINDEX, task->ref);
+      push_run_digest(L, c, *task->digest);
+      lua_call(L, 1, 1);
+      return read_summary(L, c, task->figures);
     case TaskKind::kRainStop:  // handled on the C++ side
       return 0;
     case TaskKind::kLine: {

@@ -14,6 +14,7 @@ enum class TaskKind {
   kLine,       // the ':' line
   kPaint,      // a paint() deferred from the top level
   kRainStop,   // built-in: rain(0) at a preset's stop time (no Lua function)
+  kSummary,    // a sweep file's summary(run) -> { name = number }
 };
 
 struct Task {
@@ -26,6 +27,8 @@ struct Task {
   // Results.
   bool truthy = false;           // kCondition
   std::string text;              // kLine: the formatted value, empty for statements
+  const RunDigest* digest = nullptr;                     // kSummary: its argument
+  std::vector<std::pair<std::string, double>> figures;   // kSummary: its result
 };
 
 // Runs task on the worker thread. Throws ScriptError.

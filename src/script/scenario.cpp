@@ -368,6 +368,18 @@ std::string Scenario::syntax_error(const std::string& code, const std::string& c
   return message ? message : "syntax error";
 }
 
+const std::optional<SweepSpec>& Scenario::sweep_spec() const { return context_->sweep; }
+
+std::vector<std::pair<std::string, double>> Scenario::summarize(const RunDigest& run) {
+  Context& c = *context_;
+  if (c.sweep_summary_ref == LUA_NOREF) return {};
+  Task task = make_task(TaskKind::kSummary, c.sweep_summary_ref, Site{c.display_name(), 0});
+  task.digest = &run;
+  run_task(c, task);
+  std::sort(task.figures.begin(), task.figures.end());
+  return std::move(task.figures);
+}
+
 int Scenario::branch_calls() const { return context_->branch_calls; }
 
 void Scenario::set_bookmarks(std::vector<BookmarkInfo> bookmarks) {

@@ -69,6 +69,28 @@ struct BookmarkInfo {
   double dynamics_time = 0;   // [time]
 };
 
+// A sweep file's sweep{} (docs/sweeps.md, "Sweep files"): the same as the command line's options.
+struct SweepSpec {
+  std::string scenario;             // a preset, or a file relative to the sweep file's folder
+  std::vector<std::string> vary;    // "NAME=FROM:TO:STEP" or "NAME=v1,v2", in order
+  std::string seeds;                // "1..20", "1,4,9"; "" for the command line's default
+  double horizon = -1;              // [time] rain clock; < 0: the scenario's
+  std::vector<std::string> sets;    // "KEY=VALUE", sorted by key
+  std::string reading;              // "" for the scenario's
+  bool has_summary = false;         // summary = function(run) ... end
+};
+
+// What a sweep file's summary(run) sees of one finished run (plain data; the app fills it from
+// the run folder).
+struct RunDigest {
+  std::vector<std::pair<std::string, double>> figures;   // the sweep's own summary figures
+  std::vector<std::pair<std::string, double>> params;    // every numeric parameter
+  std::vector<std::pair<std::string, double>> final;     // the last time-series row
+  std::vector<engine::EventRecord> events;
+  std::vector<engine::TriggerRecord> triggers;
+  std::vector<double> x, y, x0, y0;                      // [length] final and initial positions
+};
+
 // One registered callback, as callbacks() lists it.
 struct CallbackInfo {
   enum class State { kActive, kDisabled, kDone };
@@ -129,6 +151,11 @@ class Scenario {
   // "" when code compiles as a Lua chunk (text only), else the parser's message, naming
   // chunk_name as the file. Runs nothing.
   [[nodiscard]] static std::string syntax_error(const std::string& code, const std::string& chunk_name);
+  // The file's sweep{}, when it is a sweep file rather than a scenario.
+  [[nodiscard]] const std::optional<SweepSpec>& sweep_spec() const;
+  // Calls the sweep file's summary(run) for one run; its table of name = number comes back
+  // sorted by name. Throws ScriptError (the function's errors, a non-number value, the budget).
+  std::vector<std::pair<std::string, double>> summarize(const RunDigest& run);
   // branch(fn) calls so far.
   [[nodiscard]] int branch_calls() const;
 

@@ -97,5 +97,27 @@ for task in 1 2; do SLURM_ARRAY_TASK_ID=$task bash f/slurm.sh >/dev/null 2>&1; d
 expect 0 "2 completed, 0 failed, 0 missing" -- "$bin" sweep --collect --out f
 check "a task id beyond the array is refused" -- bash -c "! SLURM_ARRAY_TASK_ID=3 bash f/slurm.sh 2>/dev/null"
 
+# A sweep file: its vary and seeds, the command line's --set after its set{}, and a summary.
+cat > grains.lua <<'LUA'
+sweep {
+  scenario = "sim1",
+  vary = { "slope_angle=20,21" },
+  seeds = "1..2",
+  horizon = 2,
+  set = { grid_nx = 3, grid_ny = 3 },
+  summary = function(run)
+    if run.params.slope_angle > 20.5 then error("no figure at 21 degrees") end
+    return { grains = #run.x, last_t = run.final.t }
+  end,
+}
+LUA
+expect 0 "4 completed" -- "$bin" sweep grains.lua --set grid_ny=4 --out g
+check "the summary's figures are columns" -- grep -q ',grains,last_t$' <(head -n 1 g/sweep.csv)
+check "grains = 3 x 4 particles, last_t = the horizon, at 20 degrees" -- \
+  test "$(grep '^slope_angle=20_seed=1,' g/sweep.csv | awk -F, '{ print $(NF - 1) "," $NF }')" = "12,2"
+check "a summary that fails says why in the reason column" -- grep -q 'slope_angle=21_seed=2,.*no figure at 21 degrees' g/sweep.csv
+printf 'sweep { scenario = "sim1", vary = { 42 } }\n' > broken.lua
+expect 3 "vary\[1\] must be a string" -- "$bin" sweep broken.lua --out gb
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -40,5 +40,24 @@ paste <(rows "$dat" 0) <(rows "$dat" 1) | awk '{
   d = $2 - $6; if (d < 0) d = -d; if (d > 0.0100001) bad = 1  # within one step of Eq. 18
 } END { exit bad }' || fail "Fig. 3b: a mean is not within one step of Eq. 18 (or has an interval)"
 
+run_example "rainslide sweep scenarios/sweep_runout.lua --out runs/runout"
+csv=$work/runs/runout/sweep.csv
+col=$(head -n 1 "$csv" | tr ',' '\n' | grep -nx runout | cut -d: -f1)
+[ -n "$col" ] || fail "sweep_runout: sweep.csv has no runout column"
+declare -A runout
+while IFS=, read -r point value; do
+  # The runout recomputed from the point's particles.csv: the largest x - x0.
+  f=$work/runs/runout/runs/$point/particles.csv
+  expected=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+                      { d = $c["x"] - $c["x0"]; if (NR == 2 || d > m) m = d } END { printf "%.17g", m }' "$f")
+  awk -v a="$value" -v b="$expected" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= 1e-9 * (1 + (b < 0 ? -b : b))) }' ||
+    fail "sweep_runout: $point has runout $value, its particles.csv says $expected"
+  runout[$point]=$value
+done < <(awk -F, -v c="$col" 'NR > 1 { print $1 "," $c }' "$csv")
+awk -v a="${runout[slope_angle=22_seed=1]:-0}" -v b="${runout[slope_angle=22_seed=2]:-0}" \
+    -v c="${runout[slope_angle=24_seed=1]:-0}" -v d="${runout[slope_angle=24_seed=2]:-0}" \
+    'BEGIN { exit !(a < 0.1 && b < 0.1 && c > 10 && d > 10) }' ||
+  fail "sweep_runout: not 'no grain moves a millimetre at 22 degrees, some 20 cm at 24'"
+
 [ "$failures" -eq 0 ] && echo "PASS: docs/sweeps.md examples"
 [ "$failures" -eq 0 ]
