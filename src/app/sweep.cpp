@@ -398,13 +398,17 @@ int run_local(const SweepRequest& request, const SweepPlan& plan, std::ostream& 
       it = running.erase(it);
     }
     draw(reaped);
-    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a point's end
+                                                                             // starts the next soon
   }
   if (bar) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out << "ran " << done << " points in " << duration_text(wall) << " with " << jobs << " job"
       << (jobs == 1 ? "" : "s") << "\n";
+  const auto summary_start = std::chrono::steady_clock::now();
   summarize(dir, plan, request.lua_dir, out);
+  out << "summary and plots in "
+      << std::chrono::duration<double>(std::chrono::steady_clock::now() - summary_start).count() << " s\n";
   if (g_sweep_signal) {
     err << "interrupted: the points in flight will run again; the same command goes on from here\n";
     return kExitInterrupted;
