@@ -96,6 +96,16 @@ std::optional<std::filesystem::file_time_type> mtime(const std::filesystem::path
   return t;
 }
 
+// Lane B after a fork: a second run stepped in lockstep with the view's run (lane A).
+struct LaneB {
+  std::unique_ptr<Runner> runner;
+  std::string label;        // what differs: "rain stopped at t = 20" ...
+  tui::History history;
+  tui::Snapshot snapshot;
+  std::size_t log_seen = 0;  // sequence number of its next log line to copy
+  bool finished = false;     // runner->finish() was called
+};
+
 // Everything the loop keeps; one instance per run_live call.
 class LiveLoop {
  public:
@@ -839,15 +849,6 @@ class LiveLoop {
   double next_ring_time_ = 0;          // [time] dynamics clock of the next ring snapshot
   std::vector<std::int64_t> event_steps_;  // the step in which each event seen so far started
   std::string rewinding_;              // the header's state while a rewind or a fork replays
-  // Lane B after a fork: a second run stepped in lockstep with runner_ (lane A).
-  struct LaneB {
-    std::unique_ptr<Runner> runner;
-    std::string label;        // what differs: "rain stopped at t = 20" ...
-    tui::History history;
-    tui::Snapshot snapshot;
-    std::size_t log_seen = 0;  // sequence number of its next log line to copy
-    bool finished = false;     // runner->finish() was called
-  };
   std::optional<LaneB> lane_b_;
   bool branch_done_ = false;           // the --branch-at fork happened (or A ended first)
   std::optional<std::filesystem::file_time_type> watched_mtime_;
