@@ -3,6 +3,7 @@ add_library(rainslide_script
   script_error.cpp
   context.cpp
   sandbox.cpp
+  pattern_match.cpp
   execution.cpp
   prelude.cpp
   bind_setup.cpp

@@ -110,7 +110,8 @@ struct Context {
 
   // Instruction budget of the run in progress.
   std::uint64_t budget_left = 0;
-  bool budget_exhausted = false;
+  bool budget_exhausted = false;  // or interrupted: the callback can only end
+  bool interrupted = false;       // ScenarioOptions::interrupt_requested said so
   char fatal_message[512] = {};  // the budget error, re-raised by pcall wrappers
 
   // The script.

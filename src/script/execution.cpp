@@ -133,6 +133,11 @@ ScriptError describe_failure(Context& c, lua_State* thread, int status, const Si
     text = "memory limit of " + mebibytes(c.options.memory_limit) +
            " exceeded (the script holds too much data)";
   } else if (split_location(message, file, line, text)) {
+    // An error the prelude raised on behalf of a script call is the script's line.
+    if (is_prelude(file.c_str()) && frame_line > 0) {
+      file = frame_file;
+      line = frame_line;
+    }
     return ScriptError(text, file, line, traceback);
   } else {
     text = message;
@@ -169,11 +174,13 @@ void run_task(Context& c, Task& task) {
     lua_settop(worker, 0);
     return;
   }
+  const bool interrupted = c.interrupted;
   ScriptError error = describe_failure(c, worker, status, task.site);
   // The failed worker is dropped (its stack and garbage go with it); a new one comes next time.
   luaL_unref(c.L, LUA_REGISTRYINDEX, c.worker_ref);
   c.worker = nullptr;
   c.worker_ref = LUA_NOREF;
+  if (interrupted) throw Interrupted(error.what());
   throw error;
 }
 
@@ -204,10 +211,12 @@ void resume_lesson(Context& c, std::size_t k) {
     lesson.thread = nullptr;
     return;
   }
+  const bool interrupted = c.interrupted;
   ScriptError error = describe_failure(c, thread, status, lesson.site);
   luaL_unref(c.L, LUA_REGISTRYINDEX, lesson.thread_ref);
   lesson.thread_ref = LUA_NOREF;
   lesson.thread = nullptr;
+  if (interrupted) throw Interrupted(error.what());
   throw error;
 }
 

@@ -95,6 +95,9 @@ api.hyetograph = function(rows)
     if type(row) ~= "table" or type(row[1]) ~= "number" or type(row[2]) ~= "number" then
       error(format("hyetograph: entry %d must be {time, intensity}, two numbers", i), 2)
     end
+    if row[1] ~= row[1] or row[1] == huge or row[1] == -huge then
+      error(format("hyetograph: entry %d: time %g must be a finite number", i, row[1]), 2)
+    end
     if row[1] < last then
       error(format("hyetograph: times must not decrease (entry %d: %g after %g)", i, row[1], last), 2)
     end

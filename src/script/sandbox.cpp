@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "script/bindings.hpp"
+#include "script/pattern_match.hpp"
 #include "script/prelude.hpp"
 
 namespace rainslide::script {
@@ -37,27 +38,63 @@ int panic(lua_State* L) {
   std::abort();
 }
 
-// Every kHookInterval instructions: charge the budget; once spent, raise (and keep raising, so
-// a pcall in the script cannot swallow it).
+// Where the running script is: the innermost Lua function at or above level.
+void locate(lua_State* L, int level, lua_Debug* ar, const char*& file, int& line) {
+  file = "?";
+  line = 0;
+  for (; lua_getstack(L, level, ar); ++level) {
+    lua_getinfo(L, "Sl", ar);
+    if (ar->currentline > 0) {
+      file = ar->short_src;
+      line = ar->currentline;
+      return;
+    }
+  }
+}
+
+// The budget's error, or the interruption's, once: after it the callback can only end.
+bool spend(Context& c, std::uint64_t instructions) {
+  if (c.options.interrupt_requested && c.options.interrupt_requested()) {
+    c.interrupted = true;
+    return false;
+  }
+  if (c.budget_left > instructions) {
+    c.budget_left -= instructions;
+    return true;
+  }
+  c.budget_left = 0;
+  return false;
+}
+
+void set_fatal_message(Context& c, const char* file, int line, const char* what) {
+  if (c.interrupted)
+    std::snprintf(c.fatal_message, sizeof c.fatal_message,
+                  "%s:%d: interrupted (SIGINT or SIGTERM) while this callback ran", file, line);
+  else
+    std::snprintf(c.fatal_message, sizeof c.fatal_message,
+                  "%s:%d: instruction budget exceeded (%" PRIu64 " %s in one callback: an endless loop?)",
+                  file, line, c.options.instruction_budget, what);
+  c.budget_exhausted = true;
+}
+
+[[noreturn]] void raise_fatal(lua_State* L, Context& c) {
+  lua_pushstring(L, c.fatal_message);
+  lua_error(L);
+  std::abort();  // lua_error does not return
+}
+
+// Every kHookInterval instructions: charge the budget and poll the interruption; once either
+// ends the callback, raise (and keep raising, so a pcall in the script cannot swallow it).
 void count_hook(lua_State* L, lua_Debug* ar) {
   Context& c = context(L);
   if (!c.budget_exhausted) {
     const auto step = static_cast<std::uint64_t>(std::min<std::uint64_t>(
         kHookInterval, std::max<std::uint64_t>(1, c.options.instruction_budget)));
-    if (c.budget_left > step) {
-      c.budget_left -= step;
-      return;
-    }
-    c.budget_left = 0;
-    c.budget_exhausted = true;
+    if (spend(c, step)) return;
     lua_getinfo(L, "Sl", ar);
-    std::snprintf(c.fatal_message, sizeof c.fatal_message,
-                  "%s:%d: instruction budget exceeded (%" PRIu64
-                  " Lua instructions in one callback: an endless loop?)",
-                  ar->short_src, ar->currentline, c.options.instruction_budget);
+    set_fatal_message(c, ar->short_src, ar->currentline, "Lua instructions");
   }
-  lua_pushstring(L, c.fatal_message);
-  lua_error(L);
+  raise_fatal(L, c);
 }
 
 // --- base library replacements -------------------------------------------------------------
@@ -365,13 +402,14 @@ int l_setup(lua_State* L) {
   lua_pushnil(L);
   lua_setfield(L, -2, "dump");
   wrap_field(L, lua_gettop(L), "rep", l_rep);  // the strings' methods: ("x"):rep(n)
+  replace_pattern_functions(L, -1);             // ("x"):find(p) too
   lua_pop(L, 1);
   lua_pushliteral(L, "");
   lua_getmetatable(L, -1);
   lua_pushliteral(L, "locked");
   lua_setfield(L, -2, "__metatable");
   lua_pop(L, 2);
-  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});  // rep: wrapped above
+  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});  // rep, find ...: replaced above
   lua_setfield(L, base, "string");
   push_library_copy(L, LUA_TABLIBNAME, luaopen_table, {});
   wrap_field(L, lua_gettop(L), "move", l_move);
@@ -420,9 +458,23 @@ int l_setup(lua_State* L) {
 void arm_budget(Context& c, lua_State* thread) {
   c.budget_left = c.options.instruction_budget;
   c.budget_exhausted = false;
+  c.interrupted = false;
   const auto interval = static_cast<int>(std::min<std::uint64_t>(
       kHookInterval, std::max<std::uint64_t>(1, c.options.instruction_budget)));
   lua_sethook(thread, count_hook, LUA_MASKCOUNT, interval);
+}
+
+void charge_budget(lua_State* L, std::uint64_t instructions) {
+  Context& c = context(L);
+  if (!c.budget_exhausted) {
+    if (spend(c, instructions)) return;
+    lua_Debug ar;
+    const char* file = nullptr;
+    int line = 0;
+    locate(L, 1, &ar, file, line);
+    set_fatal_message(c, file, line, "instructions and pattern-matching steps");
+  }
+  raise_fatal(L, c);
 }
 
 void push_new_env(lua_State* L, Context& c) {

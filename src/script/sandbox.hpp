@@ -12,6 +12,11 @@ void open_sandbox(Context& c);
 // Resets the instruction budget and installs the count hook on thread.
 void arm_budget(Context& c, lua_State* thread);
 
+// Charges instructions (work done in C on the script's behalf, e.g. pattern matching) to the
+// running callback's budget and polls the interruption; raises the budget's or the
+// interruption's error, which no pcall keeps, once the callback must end.
+void charge_budget(lua_State* L, std::uint64_t instructions);
+
 // Pushes a fresh environment table whose missing globals come from the (read-only) API.
 void push_new_env(lua_State* L, Context& c);
 

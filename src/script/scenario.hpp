@@ -34,6 +34,11 @@ struct ScenarioOptions {
   // again), its error comes back in StepRequests::errors and the rest of the step's callbacks
   // run (the live view pauses and the lesson goes on).
   bool disable_failing_callbacks = false;
+  // Polled with the instruction budget (every 1000 Lua instructions, and during pattern
+  // matching): once it returns true, the code running ends and the call that ran it
+  // (load, attach, after_step, run_line) throws script::Interrupted. The app passes its signal
+  // flag's reader (SIGINT, SIGTERM); null: never.
+  bool (*interrupt_requested)() = nullptr;
 };
 
 struct ExportRequest {

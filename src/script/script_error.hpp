@@ -25,6 +25,14 @@ class ScriptError : public std::runtime_error {
   std::string traceback_;
 };
 
+// A signal (ScenarioOptions::interrupt_requested) ended the script code that was running. Not a
+// ScriptError: the script did nothing wrong, and the run ends as interrupted, not as failed.
+// what(): "file:line: interrupted (SIGINT or SIGTERM) while this callback ran".
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Splits a Lua message "file:line: text" at its first ":<digits>: "; false when there is none.
 bool split_location(const std::string& text, std::string& file, int& line, std::string& rest);
 

@@ -216,3 +216,16 @@ every(1e-12, function() end)
   run.steps(10);
   CHECK(run.line("n") == "10");
 }
+
+TEST_CASE("an error the prelude raises for a script call names the script's line") {
+  // hyetograph's own check, and a C function (rain) it calls for the script.
+  const ScriptError nan = load_error("local x = 1\nhyetograph { {0/0, 1} }\n");
+  CHECK(nan.file() == "scenarios/x.lua");
+  CHECK(nan.line() == 2);
+  CHECK(nan.message().find("hyetograph: entry 1: time") == 0);
+  CHECK(nan.message().find("must be a finite number") != std::string::npos);
+  const ScriptError strong = load_error("local x = 1\n\nhyetograph { {0, 2000} }\n");
+  CHECK(strong.file() == "scenarios/x.lua");
+  CHECK(strong.line() == 3);
+  CHECK(strong.message().find("rain_intensity") != std::string::npos);
+}
