@@ -28,6 +28,23 @@ CLI::Validator finite_positive() {
       "NUMBER > 0");
 }
 
+// The longest horizon a run may ask for: 300 times the paper's 3000 (at the default dt, 1e8
+// steps: days of computing). Beyond it a typo (1e30) would run for ever, and the dynamics-clock
+// limit derived from it (10 horizons + 1000) would stop being a limit.
+constexpr double kMaxHorizon = 1e6;
+
+CLI::Validator horizon() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string reason = finite_positive().operator()(text);
+        if (!reason.empty()) return reason;
+        if (std::strtod(text.c_str(), nullptr) > kMaxHorizon)
+          return "'" + text + "' is longer than the longest horizon, 1e6 (300 times the paper's 3000)";
+        return {};
+      },
+      "TIME in (0, 1e6]");
+}
+
 CLI::Validator positive_integer() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -66,7 +83,7 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
                  "preset (default, sim1, sim1b, sim2, sim3) or a scenario file (.lua)")
       ->capture_default_str();
   app.add_option("--until,-t", run.until, "horizon on the rain clock [time] (default: the scenario's)")
-      ->check(finite_positive());
+      ->check(horizon());
   app.add_option("--out,-o", run.out_dir, "output folder (default: runs/<scenario>)")
       ->check(not_empty());
   app.add_option("--seed,-s", seed_text, "random seed (overrides the scenario's)")

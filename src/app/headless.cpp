@@ -16,27 +16,22 @@ namespace rainslide::app {
 namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;  // set by the handler only
-extern "C" void rainslide_headless_on_signal(int signal) { g_stop_signal = signal; }
 
-// Installs the handlers for its lifetime and restores the previous ones.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    previous_int_ = std::signal(SIGINT, rainslide_headless_on_signal);
-    previous_term_ = std::signal(SIGTERM, rainslide_headless_on_signal);
+// The first signal asks the run to end; a second means the user will not wait for it (the run
+// is stuck in a long C call, or ending takes too long): exit at once. Async-signal-safe calls
+// only.
+extern "C" void rainslide_headless_on_signal(int signal) {
+  if (g_stop_signal != 0) {
+    constexpr char kMessage[] = "\nrainslide: second signal: exit at once\n";
+    [[maybe_unused]] const auto n = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+    _exit(128 + signal);
   }
-  ~StopSignals() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
+  g_stop_signal = signal;
+}
 
- private:
-  void (*previous_int_)(int) = nullptr;
-  void (*previous_term_)(int) = nullptr;
-};
+// say() text shown on the terminal per run; the rest is counted (log.txt keeps it), so a
+// script that says in a loop cannot flood the terminal or a pipe.
+constexpr std::size_t kSayBytesShown = 1u << 20;
 
 void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
   const auto& o = runner.simulation().observables();
@@ -51,6 +46,18 @@ void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
 }
 
 }  // namespace
+
+StopSignals::StopSignals() {
+  previous_int_ = std::signal(SIGINT, rainslide_headless_on_signal);
+  previous_term_ = std::signal(SIGTERM, rainslide_headless_on_signal);
+}
+
+StopSignals::~StopSignals() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+bool stop_requested() { return g_stop_signal != 0; }
 
 int exit_code_for(RunStatus status) {
   switch (status) {
@@ -84,12 +91,20 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
   std::size_t log_printed = 0;  // sequence number of the next line to print
+  std::size_t said = 0, said_dropped = 0;  // [bytes] of say() text shown, and not shown
   auto print_log = [&] {
     const auto& log = runner.log();
     for (log_printed = std::max(log_printed, log.first()); log_printed < log.end(); ++log_printed) {
       const auto& line = log.at(log_printed);
       // Events are in the catalog, details in DIR/log.txt.
       if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
+      if (line.kind == LogLine::Kind::kScript) {
+        if (said_dropped > 0 || said + line.text.size() + 1 > kSayBytesShown) {
+          said_dropped += line.text.size() + 1;
+          continue;
+        }
+        said += line.text.size() + 1;
+      }
       if (progress) err << '\r' << std::string(100, ' ') << '\r';
       const bool problem = line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
       (problem ? err : out) << "[t = " << line.rain_time << "] " << escape_controls(line.text)
@@ -112,6 +127,12 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   }
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
+  if (said_dropped > 0)
+    out << said_dropped << " more bytes of say() output not shown"
+        << (runner.options().out_dir.empty()
+                ? std::string(" (no output folder)")
+                : ", all in " + escape_controls((runner.options().out_dir / "log.txt").string()))
+        << '\n';
   if (runner.status() == RunStatus::kInterrupted && runner.output_error().empty())
     err << "interrupted: outputs so far are in "
         << escape_controls(runner.options().out_dir.string()) << "\n";

@@ -15,6 +15,7 @@
 #include "export/plots.hpp"
 #include "export/run_folder.hpp"
 #include "script/scenario.hpp"
+#include "tui/terminal.hpp"
 
 namespace app = rainslide::app;
 namespace engine = rainslide::engine;
@@ -38,6 +39,9 @@ std::unique_ptr<app::Runner> make_runner(const app::RunOptions& options, int& ex
     std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
     if (!error.traceback().empty()) std::cerr << app::escape_controls(error.traceback()) << '\n';
     exit_code = app::kExitScriptError;
+  } catch (const rainslide::script::Interrupted& interruption) {  // in the top level or on_start
+    std::cerr << "rainslide: " << app::escape_controls(interruption.what()) << '\n';
+    exit_code = app::kExitInterrupted;
   } catch (const std::invalid_argument& error) {
     std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
     exit_code = app::kExitUsage;
@@ -111,6 +115,8 @@ int main(int argc, char** argv) {
     case app::Mode::kParams: return print_params();
     case app::Mode::kPlot: return plot_folders(request);
     case app::Mode::kRun: {
+      const app::StopSignals signals;  // from before the scenario's top level runs
+      request.run.interrupt_requested = app::stop_requested;
       auto runner = make_runner(request.run, exit_code);
       if (!runner) return exit_code;
       return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr);
@@ -120,6 +126,8 @@ int main(int argc, char** argv) {
   if (!isatty(STDOUT_FILENO) || !isatty(STDIN_FILENO)) {
     // Not a terminal (a pipe, CI): do useful work headless and say how to get the view.
     if (request.run.until <= 0) request.run.until = kSummaryHorizon;
+    const app::StopSignals signals;
+    request.run.interrupt_requested = app::stop_requested;
     auto runner = make_runner(request.run, exit_code);
     if (!runner) return exit_code;
     const int status = app::run_headless(*runner, true, false, std::cout, std::cerr);
@@ -128,6 +136,8 @@ int main(int argc, char** argv) {
     return status;
   }
   request.run.script_errors_pause = true;  // in class, a script error pauses the lesson
+  // Ctrl-C in the view ends a callback that is running, as between steps.
+  request.run.interrupt_requested = [] { return rainslide::tui::Terminal::stop_signal() != 0; };
   auto runner = make_runner(request.run, exit_code);
   if (!runner) return exit_code;
   app::LiveOptions live;

@@ -71,6 +71,7 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
   script_options.seed = options.seed;
   script_options.reading = options.reading;
   script_options.disable_failing_callbacks = options.script_errors_pause;
+  script_options.interrupt_requested = options.interrupt_requested;
   std::unique_ptr<script::Scenario> scenario =
       is_script_path(options.scenario)
           ? script::Scenario::load(options.scenario, script_options)
@@ -117,6 +118,9 @@ Runner::Runner(RunOptions options, bool replaying)
     scenario_->attach(*simulation_);
   } catch (const script::ScriptError& error) {
     script_error(error);
+  } catch (const script::Interrupted& interruption) {  // a signal in on_start: as between steps
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
 }
 
@@ -275,6 +279,9 @@ bool Runner::step() {
     handle(scenario_->after_step(*simulation_));
   } catch (const script::ScriptError& error) {
     script_error(error);  // without script_errors_pause: the run ends here
+  } catch (const script::Interrupted& interruption) {  // the step's rows are written already
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
   if (status_ != RunStatus::kRunning) return false;
   const auto& o = simulation_->observables();
@@ -318,6 +325,9 @@ void Runner::run_lua(const std::string& code) {
       pause_request_ = PauseRequest::kScriptError;
       log(LogLine::Kind::kWarning, "paused (space resumes)");
     }
+  } catch (const script::Interrupted& interruption) {
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
 }
 

@@ -45,6 +45,9 @@ struct RunOptions {
   // live view): a script error pauses the run instead; the failing callback is disabled
   // (callbacks() lists it) and the rest of the scenario goes on when the run resumes.
   bool script_errors_pause = false;
+  // Read while script code runs (script::ScenarioOptions::interrupt_requested): true ends the
+  // running callback and the run (kInterrupted, outputs complete up to the step). Null: never.
+  bool (*interrupt_requested)() = nullptr;
 };
 
 using LogLine = tui::LogEntry;  // the one log line type (tui/log.hpp)
