@@ -27,6 +27,8 @@ rainslide_layer_tests(app rainslide_app_core)
 
 # Shell tests that drive the real binary.
 add_test(NAME "app: command line" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/cli.sh" $<TARGET_FILE:rainslide>)
+add_test(NAME "app: signals, say() floods and the budget (issue 13)"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reliability.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: live view end-to-end (tmux)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
                  "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")

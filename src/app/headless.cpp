@@ -116,8 +116,8 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
       runner.finish(RunStatus::kInterrupted);
       break;
     }
+    print_log();  // every step: lines leave the bounded log before the next (say() floods)
     if ((runner.simulation().observables().step & 255) == 0) {
-      print_log();
       const auto now = std::chrono::steady_clock::now();
       if (progress && now - last_draw > std::chrono::milliseconds(200)) {
         draw_progress(err, runner, std::chrono::duration<double>(now - start).count());
@@ -131,7 +131,8 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
     out << said_dropped << " more bytes of say() output not shown"
         << (runner.options().out_dir.empty()
                 ? std::string(" (no output folder)")
-                : ", all in " + escape_controls((runner.options().out_dir / "log.txt").string()))
+                : " (" + escape_controls((runner.options().out_dir / "log.txt").string()) +
+                      " keeps the first 64 MiB)")
         << '\n';
   if (runner.status() == RunStatus::kInterrupted && runner.output_error().empty())
     err << "interrupted: outputs so far are in "

@@ -136,7 +136,17 @@ void Runner::log(LogLine::Kind kind, std::string text) {
     text = "(replay) " + text;
   }
   LogLine line{kind, simulation_ ? simulation_->observables().rain_time : 0, std::move(text)};
-  if (log_file_.is_open()) {
+  // say() text beyond kSaidKept is counted, not kept: a script that says in a loop cannot
+  // fill the disk (400 MB in 3 s). The rest of the log is kept whole.
+  const bool said = kind == LogLine::Kind::kScript;
+  if (said && said_bytes_ + line.text.size() > kSaidKept) {
+    if (said_dropped_ == 0 && log_file_.is_open())
+      write_log_line(log_file_, {LogLine::Kind::kWarning, line.rain_time,
+                                 "say() text beyond 64 MiB is not kept in log.txt (the lines after "
+                                 "this one are those of the app)"});
+    said_dropped_ += line.text.size() + 1;
+  } else if (log_file_.is_open()) {
+    said_bytes_ += said ? line.text.size() + 1 : 0;
     write_log_line(log_file_, line);
     log_file_.flush();  // an interrupted or crashed run keeps its log
   }

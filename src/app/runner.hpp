@@ -175,6 +175,9 @@ class Runner {
   std::unique_ptr<exporter::RunWriter> writer_;
   tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps all)
   std::ofstream log_file_;          // DIR/log.txt: every line, details included
+  static constexpr std::size_t kSaidKept = 64u << 20;  // [bytes] of say() text log.txt keeps
+  std::size_t said_bytes_ = 0;      // say() text in log.txt so far
+  std::size_t said_dropped_ = 0;    // say() text beyond kSaidKept, not kept
   RunStatus status_ = RunStatus::kRunning;
   PauseRequest pause_request_ = PauseRequest::kNone;
   std::string first_error_;         // the first error, for run.json
