@@ -112,6 +112,7 @@ struct Context {
   std::uint64_t budget_left = 0;
   bool budget_exhausted = false;  // or interrupted: the callback can only end
   bool interrupted = false;       // ScenarioOptions::interrupt_requested said so
+  bool callback_running = false;  // inside run_task / resume_lesson: allocations are charged
   char fatal_message[512] = {};  // the budget error, re-raised by pcall wrappers
 
   // The script.

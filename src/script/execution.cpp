@@ -96,7 +96,9 @@ std::string mebibytes(std::size_t bytes) {
 // Builds the error of a thread that failed (its stack is still there to inspect).
 ScriptError describe_failure(Context& c, lua_State* thread, int status, const Site& fallback) {
   std::string message;
-  if (status == LUA_YIELD)
+  if (c.budget_exhausted)  // whatever error came out of it (a refused allocation, say)
+    message = c.fatal_message;
+  else if (status == LUA_YIELD)
     message = "a callback may not yield (use lesson() for code that waits)";
   else if (lua_type(thread, -1) == LUA_TSTRING)
     message = lua_tostring(thread, -1);
@@ -128,7 +130,8 @@ ScriptError describe_failure(Context& c, lua_State* thread, int status, const Si
 
   std::string file, text;
   int line = 0;
-  const bool memory = status == LUA_ERRMEM || message == "not enough memory";
+  const bool memory =
+      !c.budget_exhausted && (status == LUA_ERRMEM || message == "not enough memory");
   if (memory) {
     text = "memory limit of " + mebibytes(c.options.memory_limit) +
            " exceeded (the script holds too much data)";
@@ -167,7 +170,9 @@ void run_task(Context& c, Task& task) {
   c.painting = false;
   arm_budget(c, worker);
   int results = 0;
+  c.callback_running = true;
   const int status = lua_resume(worker, c.L, 1, &results);
+  c.callback_running = false;
   if (status == LUA_OK) {
     if (task.kind == TaskKind::kLine && results > 0 && lua_type(worker, -1) == LUA_TSTRING)
       task.text = lua_tostring(worker, -1);
@@ -190,7 +195,9 @@ void resume_lesson(Context& c, std::size_t k) {
   arm_budget(c, thread);
   c.current_lesson = static_cast<int>(k);
   int results = 0;
+  c.callback_running = true;
   const int status = lua_resume(thread, c.L, 0, &results);
+  c.callback_running = false;
   c.current_lesson = -1;
   Lesson& lesson = c.lessons[k];
   if (status == LUA_YIELD) {

@@ -15,17 +15,37 @@
 namespace rainslide::script {
 namespace {
 
+// Bytes allocated that count as one instruction: about what copying them costs, so that a loop
+// of library calls that each build a large string (string.rep, .., table.concat, load) spends
+// the budget at the pace it spends time.
+constexpr std::size_t kBytesPerInstruction = 16;
+
+bool spend(Context& c, std::uint64_t instructions);
+void set_fatal_message(Context& c, const char* file, int line, const char* what);
+
 // Allocations beyond the limit fail; Lua then collects garbage, retries, and raises
-// "not enough memory" if it still cannot.
+// "not enough memory" if it still cannot. While a callback runs, what it allocates is charged to
+// its budget (and polls the interruption); once that ends the callback, allocations fail too, and
+// the callback's error is the budget's (describe_failure reads c.fatal_message).
 void* limited_alloc(void* ud, void* ptr, std::size_t old_size, std::size_t new_size) {
-  auto* memory = static_cast<MemoryLimit*>(ud);
+  auto& c = *static_cast<Context*>(ud);
+  MemoryLimit* memory = &c.memory;
   const std::size_t old = ptr ? old_size : 0;
   if (new_size == 0) {
     std::free(ptr);
     memory->used -= old;
     return nullptr;
   }
-  if (new_size > old && memory->used - old + new_size > memory->limit) return nullptr;
+  if (new_size > old) {
+    if (memory->used - old + new_size > memory->limit) return nullptr;
+    if (c.callback_running) {
+      if (c.budget_exhausted) return nullptr;
+      if (!spend(c, 1 + (new_size - old) / kBytesPerInstruction)) {
+        set_fatal_message(c, nullptr, 0, "instructions and allocated bytes");
+        return nullptr;
+      }
+    }
+  }
   void* block = std::realloc(ptr, new_size);
   if (!block) return nullptr;
   memory->used = memory->used - old + new_size;
@@ -66,14 +86,17 @@ bool spend(Context& c, std::uint64_t instructions) {
   return false;
 }
 
+// file == nullptr: no location (describe_failure then names the innermost script line).
 void set_fatal_message(Context& c, const char* file, int line, const char* what) {
+  char where[256] = "";
+  if (file) std::snprintf(where, sizeof where, "%s:%d: ", file, line);
   if (c.interrupted)
     std::snprintf(c.fatal_message, sizeof c.fatal_message,
-                  "%s:%d: interrupted (SIGINT or SIGTERM) while this callback ran", file, line);
+                  "%sinterrupted (SIGINT or SIGTERM) while this callback ran", where);
   else
     std::snprintf(c.fatal_message, sizeof c.fatal_message,
-                  "%s:%d: instruction budget exceeded (%" PRIu64 " %s in one callback: an endless loop?)",
-                  file, line, c.options.instruction_budget, what);
+                  "%sinstruction budget exceeded (%" PRIu64 " %s in one callback: an endless loop?)",
+                  where, c.options.instruction_budget, what);
   c.budget_exhausted = true;
 }
 
@@ -495,7 +518,7 @@ void push_new_env(lua_State* L, Context& c) {
 
 void open_sandbox(Context& c) {
   c.memory.limit = c.options.memory_limit;
-  lua_State* L = lua_newstate(limited_alloc, &c.memory);
+  lua_State* L = lua_newstate(limited_alloc, &c);
   if (!L)
     throw ScriptError("cannot create the Lua interpreter (memory_limit too small?)",
                       c.display_name(), 0, "");

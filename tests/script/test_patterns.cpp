@@ -127,8 +127,14 @@ std::vector<std::string> real_lua_answers() {
   return answers;
 }
 
-bool g_interrupt = false;  // what the tests' interrupt_requested() answers
-bool interrupt_requested() { return g_interrupt; }
+// The tests' interrupt_requested(): true from the polls_left-th poll on (the sandbox polls at
+// each allocation and every 1000 instructions or pattern steps).
+int g_polls_left = -1;  // < 0: never
+bool interrupt_requested() {
+  if (g_polls_left < 0) return false;
+  if (g_polls_left > 0) --g_polls_left;
+  return g_polls_left == 0;
+}
 
 }  // namespace
 
@@ -171,11 +177,11 @@ TEST_CASE("an interruption ends a running loop or pattern with Interrupted - not
   auto options = test_options();
   options.instruction_budget = 200'000'000;  // the interruption comes first (1000 instructions)
   options.interrupt_requested = interrupt_requested;
-  g_interrupt = true;
   for (const char* code : {"local x = 0\nwhile true do x = x + 1 end\n",
                            "local s = ('a'):rep(1e5)\nlocal ok = pcall(string.find, s, '.-.-.-.-.-.-.-b')\n"}) {
     INFO(code);
     std::string what;
+    g_polls_left = 1000;  // well inside the loop or the match
     try {
       Scenario::load_string(code, "scenarios/x.lua", options);
     } catch (const Interrupted& e) {
@@ -184,7 +190,7 @@ TEST_CASE("an interruption ends a running loop or pattern with Interrupted - not
     CHECK(what.rfind("scenarios/x.lua:2: interrupted (SIGINT or SIGTERM)", 0) == 0);
   }
   // In a step's callback: after_step throws it; the scenario loaded while no signal had come.
-  g_interrupt = false;
+  g_polls_left = -1;
   Run run(std::string(kSmall) + "on_step(function() local x = 0 while true do x = x + 1 end end)",
           "scenarios/x.lua", [] {
             auto o = test_options();
@@ -193,7 +199,7 @@ TEST_CASE("an interruption ends a running loop or pattern with Interrupted - not
             return o;
           }());
   run.sim->step();
-  g_interrupt = true;
+  g_polls_left = 0;
   CHECK_THROWS_AS(run.scenario->after_step(*run.sim), Interrupted);
-  g_interrupt = false;
+  g_polls_left = -1;
 }

@@ -229,3 +229,19 @@ TEST_CASE("an error the prelude raises for a script call names the script's line
   CHECK(strong.line() == 3);
   CHECK(strong.message().find("rain_intensity") != std::string::npos);
 }
+
+TEST_CASE("what a callback allocates counts against its budget") {
+  // A few instructions a pass, each building a megabyte in C: before, 1e9 passes ran for days
+  // inside a budget of instructions alone.
+  for (const char* code : {"for i = 1, 1e9 do local s = string.rep('x', 1e6) end",
+                           "local big = ('x'):rep(1e6)\nfor i = 1, 1e9 do local s = big .. i end",
+                           "while true do pcall(string.rep, 'x', 1e6) end",
+                           "local t = {('x'):rep(1e5)}\nfor i = 1, 1e9 do local s = table.concat(t, '', 1, 1) .. i end"}) {
+    INFO(code);
+    const std::string message = top_level_error(code);
+    CHECK(message.rfind("scenarios/x.lua:", 0) == 0);
+    CHECK(message.find("instruction budget exceeded") != std::string::npos);
+  }
+  // Ordinary allocation stays far inside it: 10 000 small tables and strings.
+  CHECK(top_level_error("local t = {} for i = 1, 10000 do t[i] = { tostring(i) } end").empty());
+}
