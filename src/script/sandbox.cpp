@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
+#include <utility>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -41,7 +43,7 @@ void* limited_alloc(void* ud, void* ptr, std::size_t old_size, std::size_t new_s
     if (c.callback_running) {
       if (c.budget_exhausted) return nullptr;
       if (!spend(c, 1 + (new_size - old) / kBytesPerInstruction)) {
-        set_fatal_message(c, nullptr, 0, "instructions and allocated bytes");
+        set_fatal_message(c, nullptr, 0, "instructions, counting library calls by their work,");
         return nullptr;
       }
     }
@@ -189,6 +191,8 @@ int l_require(lua_State* L) {
   return 1;
 }
 
+constexpr std::uint64_t kParseInstructionsPerByte = 8;
+
 // load(chunk [, chunkname [, mode [, env]]]): text only; env defaults to the scenario's _ENV.
 int l_load(lua_State* L) {
   Context& c = context(L);
@@ -201,6 +205,9 @@ int l_load(lua_State* L) {
   if (lua_type(L, 1) != LUA_TSTRING)
     return luaL_error(L, "load: only a string chunk is allowed in scenarios (not a %s: a reader "
                       "function would run outside the instruction budget)", luaL_typename(L, 1));
+  // Parsing runs in C at about 40 ns a byte: charged first, so a chunk the budget cannot pay
+  // for is not parsed (nor a loop of large ones).
+  charge_budget(L, kParseInstructionsPerByte * static_cast<std::uint64_t>(lua_rawlen(L, 1)));
   const bool named = !lua_isnoneornil(L, 2);
   lua_pushvalue(L, lua_upvalueindex(1));  // the real load
   lua_pushvalue(L, 1);
@@ -257,6 +264,31 @@ int l_move(lua_State* L) {
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, 1);
   return 1;
+}
+
+// table.sort, and table.insert / table.remove at a position, move elements in C, where neither
+// the count hook nor the interruption reaches (sorting 2e6 numbers took a second in one call;
+// inserting at the front of 2e6 took 10 ms a call, a few instructions a pass): each call is
+// charged first for the elements it may touch, so one the budget cannot pay never starts.
+constexpr double kSortInstructionsPerCompare = 4;
+int l_sort(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  const auto n = static_cast<double>(luaL_len(L, 1));
+  if (n > 1) charge_budget(L, static_cast<std::uint64_t>(kSortInstructionsPerCompare * n * std::log2(n)));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 0);
+  return 0;
+}
+
+int l_shift(lua_State* L) {  // insert(t, pos, v) and remove(t, pos): up to #t elements moved
+  const int positioned = lua_upvalueindex(2);
+  if (lua_type(L, 1) == LUA_TTABLE && lua_gettop(L) >= static_cast<int>(lua_tointeger(L, positioned)))
+    charge_budget(L, 2 * static_cast<std::uint64_t>(std::max<lua_Integer>(0, luaL_len(L, 1))));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
 }
 
 // setmetatable without finalizers: Lua runs __gc with hooks off, so the budget cannot stop one
@@ -436,6 +468,13 @@ int l_setup(lua_State* L) {
   lua_setfield(L, base, "string");
   push_library_copy(L, LUA_TABLIBNAME, luaopen_table, {});
   wrap_field(L, lua_gettop(L), "move", l_move);
+  wrap_field(L, lua_gettop(L), "sort", l_sort);
+  for (const auto& [name, positioned] : {std::pair{"insert", 3}, std::pair{"remove", 2}}) {
+    lua_getfield(L, -1, name);
+    lua_pushinteger(L, positioned);  // the argument count that names a position
+    lua_pushcclosure(L, l_shift, 2);
+    lua_setfield(L, -2, name);
+  }
   lua_setfield(L, base, "table");
   push_library_copy(L, LUA_MATHLIBNAME, luaopen_math, {});
   lua_pushcfunction(L, l_random);
@@ -495,7 +534,7 @@ void charge_budget(lua_State* L, std::uint64_t instructions) {
     const char* file = nullptr;
     int line = 0;
     locate(L, 1, &ar, file, line);
-    set_fatal_message(c, file, line, "instructions and pattern-matching steps");
+    set_fatal_message(c, file, line, "instructions, counting library calls by their work,");
   }
   raise_fatal(L, c);
 }

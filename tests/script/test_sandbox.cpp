@@ -230,7 +230,7 @@ TEST_CASE("an error the prelude raises for a script call names the script's line
   CHECK(strong.message().find("rain_intensity") != std::string::npos);
 }
 
-TEST_CASE("what a callback allocates counts against its budget") {
+TEST_CASE("what a callback allocates or has the library do counts against its budget") {
   // A few instructions a pass, each building a megabyte in C: before, 1e9 passes ran for days
   // inside a budget of instructions alone.
   for (const char* code : {"for i = 1, 1e9 do local s = string.rep('x', 1e6) end",
@@ -242,6 +242,20 @@ TEST_CASE("what a callback allocates counts against its budget") {
     CHECK(message.rfind("scenarios/x.lua:", 0) == 0);
     CHECK(message.find("instruction budget exceeded") != std::string::npos);
   }
-  // Ordinary allocation stays far inside it: 10 000 small tables and strings.
+  // Sorting, shifting and parsing in C are charged before they start (a budget of 5e6 here).
+  for (const char* code : {"local t = {} for i = 1, 2e5 do t[i] = -i end\ntable.sort(t)",
+                           "local t = {} for i = 1, 1e5 do t[i] = i end\n"
+                           "for i = 1, 1e9 do table.insert(t, 1, i); table.remove(t, 1) end",
+                           "local s = ('x = 1 '):rep(2e5)\nload(s)"}) {
+    INFO(code);
+    const std::string message = top_level_error(code);
+    CHECK(message.rfind("scenarios/x.lua:2: instruction budget exceeded", 0) == 0);
+  }
+  // Ordinary work stays far inside it: 10 000 small tables and strings, a sort of 1000, a
+  // thousand inserts at the front.
   CHECK(top_level_error("local t = {} for i = 1, 10000 do t[i] = { tostring(i) } end").empty());
+  CHECK(top_level_error("local t = {} for i = 1, 1000 do t[i] = -i end\ntable.sort(t)\n"
+                        "assert(t[1] == -1000 and t[1000] == -1)\n"
+                        "for i = 1, 1000 do table.insert(t, 1, i) end\n"
+                        "assert(#t == 2000 and table.remove(t, 1) == 1000 and table.remove(t) == -1)").empty());
 }
