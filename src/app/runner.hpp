@@ -173,8 +173,8 @@ class Runner {
   std::unique_ptr<engine::Simulation> simulation_;
   std::unique_ptr<script::Scenario> scenario_;
   std::unique_ptr<exporter::RunWriter> writer_;
-  tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps all)
-  std::ofstream log_file_;          // DIR/log.txt: every line, details included
+  tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps more)
+  std::ofstream log_file_;          // DIR/log.txt: every line, details included (say(): kSaidKept)
   static constexpr std::size_t kSaidKept = 64u << 20;  // [bytes] of say() text log.txt keeps
   std::size_t said_bytes_ = 0;      // say() text in log.txt so far
   std::size_t said_dropped_ = 0;    // say() text beyond kSaidKept, not kept
