@@ -21,27 +21,22 @@ namespace rainslide::app {
 namespace {
 
 volatile std::sig_atomic_t g_stop_signal = 0;  // set by the handler only
-extern "C" void rainslide_headless_on_signal(int signal) { g_stop_signal = signal; }
 
-// Installs the handlers for its lifetime and restores the previous ones.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    previous_int_ = std::signal(SIGINT, rainslide_headless_on_signal);
-    previous_term_ = std::signal(SIGTERM, rainslide_headless_on_signal);
+// The first signal asks the run to end; a second means the user will not wait for it (the run
+// is stuck in a long C call, or ending takes too long): exit at once. Async-signal-safe calls
+// only.
+extern "C" void rainslide_headless_on_signal(int signal) {
+  if (g_stop_signal != 0) {
+    constexpr char kMessage[] = "\nrainslide: second signal: exit at once\n";
+    [[maybe_unused]] const auto n = write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+    _exit(128 + signal);
   }
-  ~StopSignals() {
-    std::signal(SIGINT, previous_int_);
-    std::signal(SIGTERM, previous_term_);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
+  g_stop_signal = signal;
+}
 
- private:
-  void (*previous_int_)(int) = nullptr;
-  void (*previous_term_)(int) = nullptr;
-};
+// say() text shown on the terminal per run; the rest is counted (log.txt keeps it), so a
+// script that says in a loop cannot flood the terminal or a pipe.
+constexpr std::size_t kSayBytesShown = 1u << 20;
 
 void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
   const auto& o = runner.simulation().observables();
@@ -56,6 +51,18 @@ void draw_progress(std::ostream& err, const Runner& runner, double seconds) {
 }
 
 }  // namespace
+
+StopSignals::StopSignals() {
+  previous_int_ = std::signal(SIGINT, rainslide_headless_on_signal);
+  previous_term_ = std::signal(SIGTERM, rainslide_headless_on_signal);
+}
+
+StopSignals::~StopSignals() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+bool stop_requested() { return g_stop_signal != 0; }
 
 std::string write_lane_comparison(const Runner& a, const Runner& b, const std::string& what) {
   try {
@@ -132,6 +139,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   bool tagged = branch.at >= 0;  // lines carry their lane's tag once there are (or will be) two
   bool branch_pending = branch.at >= 0;
   bool refused = false;  // a second fork was refused (said once)
+  std::size_t said = 0, said_dropped = 0;  // [bytes] of say() text shown, and not shown
   auto print_log = [&] {
     for (Lane& lane : lanes) {
       const auto& log = lane.runner->log();
@@ -140,6 +148,13 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
         const auto& line = log.at(lane.log_printed);
         // Events are in the catalog, details in DIR/log.txt.
         if (line.kind == LogLine::Kind::kEvent || line.kind == LogLine::Kind::kDetail) continue;
+        if (line.kind == LogLine::Kind::kScript) {
+          if (said_dropped > 0 || said + line.text.size() + 1 > kSayBytesShown) {
+            said_dropped += line.text.size() + 1;
+            continue;
+          }
+          said += line.text.size() + 1;
+        }
         if (progress) err << '\r' << std::string(100, ' ') << '\r';
         const bool problem =
             line.kind == LogLine::Kind::kError || line.kind == LogLine::Kind::kWarning;
@@ -192,8 +207,8 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
         break;
       }
     }
+    print_log();  // every step: lines leave the bounded log before the next (say() floods)
     if ((runner.simulation().observables().step & 255) == 0) {
-      print_log();
       const auto now = std::chrono::steady_clock::now();
       if (progress && now - last_draw > std::chrono::milliseconds(200)) {
         draw_progress(err, runner, std::chrono::duration<double>(now - start).count());
@@ -203,6 +218,13 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   }
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
+  if (said_dropped > 0)
+    out << said_dropped << " more bytes of say() output not shown"
+        << (runner.options().out_dir.empty()
+                ? std::string(" (no output folder)")
+                : " (" + escape_controls((runner.options().out_dir / "log.txt").string()) +
+                      " keeps the first 64 MiB)")
+        << '\n';
   if (branch_pending)
     err << "--branch-at " << branch.at << ": the run ended at t = "
         << runner.simulation().observables().rain_time << ", before the branch\n";

@@ -17,13 +17,35 @@ struct BranchPlan {
   std::string code;
   std::filesystem::path out_dir;
 };
+
+// SIGINT and SIGTERM for a headless run, for the object's lifetime (install it before the
+// Runner, so that the scenario's top level and on_start are covered too). The first signal
+// asks the run to end: stop_requested() turns true, the run ends after the step, and a
+// callback running ends at once (RunOptions::interrupt_requested). A second signal exits at
+// once with 128 + its number, even from inside a long C call.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  void (*previous_int_)(int) = nullptr;
+  void (*previous_term_)(int) = nullptr;
+};
+
+// Whether a stop signal arrived (a plain function, for RunOptions::interrupt_requested).
+bool stop_requested();
+
 // Runs to the horizon (or Ctrl-C / SIGTERM), finishing the outputs; returns the exit status.
 // A fork (the plan, or the scenario's branch()) adds lane B, stepped in lockstep with the
 // run; the exit status is the worse of the two lanes'.
 int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
                  const BranchPlan& branch = {});
 // Comparison plots of two lanes' folders (DIR/comparison for DIR/A and DIR/B, else under A's
-// folder), lane B labelled with `what` differs; returns a line saying where they went or why not. Never throws.
+// folder), lane B labelled with what differs; returns a line saying where they went or why
+// not. Never throws.
 std::string write_lane_comparison(const Runner& a, const Runner& b, const std::string& what);
 
 // Exit status for a finished run.

@@ -71,6 +71,7 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
   script_options.seed = options.seed;
   script_options.reading = options.reading;
   script_options.disable_failing_callbacks = options.script_errors_pause;
+  script_options.interrupt_requested = options.interrupt_requested;
   std::unique_ptr<script::Scenario> scenario =
       is_script_path(options.scenario)
           ? script::Scenario::load(options.scenario, script_options)
@@ -117,6 +118,9 @@ Runner::Runner(RunOptions options, bool replaying)
     scenario_->attach(*simulation_);
   } catch (const script::ScriptError& error) {
     script_error(error);
+  } catch (const script::Interrupted& interruption) {  // a signal in on_start: as between steps
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
   start_branch_calls_ = scenario_->branch_calls();
 }
@@ -133,7 +137,17 @@ void Runner::log(LogLine::Kind kind, std::string text) {
     text = "(replay) " + text;
   }
   LogLine line{kind, simulation_ ? simulation_->observables().rain_time : 0, std::move(text)};
-  if (log_file_.is_open()) {
+  // say() text beyond kSaidKept is counted, not kept: a script that says in a loop cannot
+  // fill the disk (400 MB in 3 s). The rest of the log is kept whole.
+  const bool said = kind == LogLine::Kind::kScript;
+  if (said && said_bytes_ + line.text.size() > kSaidKept) {
+    if (said_dropped_ == 0 && log_file_.is_open())
+      write_log_line(log_file_, {LogLine::Kind::kWarning, line.rain_time,
+                                 "say() text beyond 64 MiB is not kept in log.txt (the lines after "
+                                 "this one are those of the app)"});
+    said_dropped_ += line.text.size() + 1;
+  } else if (log_file_.is_open()) {
+    said_bytes_ += said ? line.text.size() + 1 : 0;
     write_log_line(log_file_, line);
     log_file_.flush();  // an interrupted or crashed run keeps its log
   }
@@ -287,6 +301,9 @@ bool Runner::step() {
     handle(scenario_->after_step(*simulation_));
   } catch (const script::ScriptError& error) {
     script_error(error);  // without script_errors_pause: the run ends here
+  } catch (const script::Interrupted& interruption) {  // the step's rows are written already
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
   if (status_ != RunStatus::kRunning) return false;
   const auto& o = simulation_->observables();
@@ -335,6 +352,9 @@ void Runner::run_lua(const std::string& code) {
       pause_request_ = PauseRequest::kScriptError;
       log(LogLine::Kind::kWarning, "paused (space resumes)");
     }
+  } catch (const script::Interrupted& interruption) {
+    log(LogLine::Kind::kWarning, interruption.what());
+    finish(RunStatus::kInterrupted);
   }
 }
 

@@ -46,6 +46,9 @@ struct RunOptions {
   // live view): a script error pauses the run instead; the failing callback is disabled
   // (callbacks() lists it) and the rest of the scenario goes on when the run resumes.
   bool script_errors_pause = false;
+  // Read while script code runs (script::ScenarioOptions::interrupt_requested): true ends the
+  // running callback and the run (kInterrupted, outputs complete up to the step). Null: never.
+  bool (*interrupt_requested)() = nullptr;
 };
 
 using LogLine = tui::LogEntry;  // the one log line type (tui/log.hpp)
@@ -206,8 +209,11 @@ class Runner {
   std::unique_ptr<engine::Simulation> simulation_;
   std::unique_ptr<script::Scenario> scenario_;
   std::unique_ptr<exporter::RunWriter> writer_;
-  tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps all)
-  std::ofstream log_file_;          // DIR/log.txt: every line, details included
+  tui::LogBuffer log_{100000};     // lines kept in memory (log.txt keeps more)
+  std::ofstream log_file_;          // DIR/log.txt: every line, details included (say(): kSaidKept)
+  static constexpr std::size_t kSaidKept = 64u << 20;  // [bytes] of say() text log.txt keeps
+  std::size_t said_bytes_ = 0;      // say() text in log.txt so far
+  std::size_t said_dropped_ = 0;    // say() text beyond kSaidKept, not kept
   RunStatus status_ = RunStatus::kRunning;
   PauseRequest pause_request_ = PauseRequest::kNone;
   std::string first_error_;         // the first error, for run.json

@@ -4,27 +4,50 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
+#include <utility>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
 #include "script/bindings.hpp"
+#include "script/pattern_match.hpp"
 #include "script/prelude.hpp"
 
 namespace rainslide::script {
 namespace {
 
+// Bytes allocated that count as one instruction: about what copying them costs, so that a loop
+// of library calls that each build a large string (string.rep, .., table.concat, load) spends
+// the budget at the pace it spends time.
+constexpr std::size_t kBytesPerInstruction = 16;
+
+bool spend(Context& c, std::uint64_t instructions);
+void set_fatal_message(Context& c, const char* file, int line, const char* what);
+
 // Allocations beyond the limit fail; Lua then collects garbage, retries, and raises
-// "not enough memory" if it still cannot.
+// "not enough memory" if it still cannot. While a callback runs, what it allocates is charged to
+// its budget (and polls the interruption); once that ends the callback, allocations fail too, and
+// the callback's error is the budget's (describe_failure reads c.fatal_message).
 void* limited_alloc(void* ud, void* ptr, std::size_t old_size, std::size_t new_size) {
-  auto* memory = static_cast<MemoryLimit*>(ud);
+  auto& c = *static_cast<Context*>(ud);
+  MemoryLimit* memory = &c.memory;
   const std::size_t old = ptr ? old_size : 0;
   if (new_size == 0) {
     std::free(ptr);
     memory->used -= old;
     return nullptr;
   }
-  if (new_size > old && memory->used - old + new_size > memory->limit) return nullptr;
+  if (new_size > old) {
+    if (memory->used - old + new_size > memory->limit) return nullptr;
+    if (c.callback_running) {
+      if (c.budget_exhausted) return nullptr;
+      if (!spend(c, 1 + (new_size - old) / kBytesPerInstruction)) {
+        set_fatal_message(c, nullptr, 0, "instructions, counting library calls by their work,");
+        return nullptr;
+      }
+    }
+  }
   void* block = std::realloc(ptr, new_size);
   if (!block) return nullptr;
   memory->used = memory->used - old + new_size;
@@ -37,27 +60,66 @@ int panic(lua_State* L) {
   std::abort();
 }
 
-// Every kHookInterval instructions: charge the budget; once spent, raise (and keep raising, so
-// a pcall in the script cannot swallow it).
+// Where the running script is: the innermost Lua function at or above level.
+void locate(lua_State* L, int level, lua_Debug* ar, const char*& file, int& line) {
+  file = "?";
+  line = 0;
+  for (; lua_getstack(L, level, ar); ++level) {
+    lua_getinfo(L, "Sl", ar);
+    if (ar->currentline > 0) {
+      file = ar->short_src;
+      line = ar->currentline;
+      return;
+    }
+  }
+}
+
+// The budget's error, or the interruption's, once: after it the callback can only end.
+bool spend(Context& c, std::uint64_t instructions) {
+  if (c.options.interrupt_requested && c.options.interrupt_requested()) {
+    c.interrupted = true;
+    return false;
+  }
+  if (c.budget_left > instructions) {
+    c.budget_left -= instructions;
+    return true;
+  }
+  c.budget_left = 0;
+  return false;
+}
+
+// file == nullptr: no location (describe_failure then names the innermost script line).
+void set_fatal_message(Context& c, const char* file, int line, const char* what) {
+  char where[256] = "";
+  if (file) std::snprintf(where, sizeof where, "%s:%d: ", file, line);
+  if (c.interrupted)
+    std::snprintf(c.fatal_message, sizeof c.fatal_message,
+                  "%sinterrupted (SIGINT or SIGTERM) while this callback ran", where);
+  else
+    std::snprintf(c.fatal_message, sizeof c.fatal_message,
+                  "%sinstruction budget exceeded (%" PRIu64 " %s in one callback: an endless loop?)",
+                  where, c.options.instruction_budget, what);
+  c.budget_exhausted = true;
+}
+
+[[noreturn]] void raise_fatal(lua_State* L, Context& c) {
+  lua_pushstring(L, c.fatal_message);
+  lua_error(L);
+  std::abort();  // lua_error does not return
+}
+
+// Every kHookInterval instructions: charge the budget and poll the interruption; once either
+// ends the callback, raise (and keep raising, so a pcall in the script cannot swallow it).
 void count_hook(lua_State* L, lua_Debug* ar) {
   Context& c = context(L);
   if (!c.budget_exhausted) {
     const auto step = static_cast<std::uint64_t>(std::min<std::uint64_t>(
         kHookInterval, std::max<std::uint64_t>(1, c.options.instruction_budget)));
-    if (c.budget_left > step) {
-      c.budget_left -= step;
-      return;
-    }
-    c.budget_left = 0;
-    c.budget_exhausted = true;
+    if (spend(c, step)) return;
     lua_getinfo(L, "Sl", ar);
-    std::snprintf(c.fatal_message, sizeof c.fatal_message,
-                  "%s:%d: instruction budget exceeded (%" PRIu64
-                  " Lua instructions in one callback: an endless loop?)",
-                  ar->short_src, ar->currentline, c.options.instruction_budget);
+    set_fatal_message(c, ar->short_src, ar->currentline, "Lua instructions");
   }
-  lua_pushstring(L, c.fatal_message);
-  lua_error(L);
+  raise_fatal(L, c);
 }
 
 // --- base library replacements -------------------------------------------------------------
@@ -129,6 +191,8 @@ int l_require(lua_State* L) {
   return 1;
 }
 
+constexpr std::uint64_t kParseInstructionsPerByte = 8;
+
 // load(chunk [, chunkname [, mode [, env]]]): text only; env defaults to the scenario's _ENV.
 int l_load(lua_State* L) {
   Context& c = context(L);
@@ -141,6 +205,9 @@ int l_load(lua_State* L) {
   if (lua_type(L, 1) != LUA_TSTRING)
     return luaL_error(L, "load: only a string chunk is allowed in scenarios (not a %s: a reader "
                       "function would run outside the instruction budget)", luaL_typename(L, 1));
+  // Parsing runs in C at about 40 ns a byte: charged first, so a chunk the budget cannot pay
+  // for is not parsed (nor a loop of large ones).
+  charge_budget(L, kParseInstructionsPerByte * static_cast<std::uint64_t>(lua_rawlen(L, 1)));
   const bool named = !lua_isnoneornil(L, 2);
   lua_pushvalue(L, lua_upvalueindex(1));  // the real load
   lua_pushvalue(L, 1);
@@ -197,6 +264,31 @@ int l_move(lua_State* L) {
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, 1);
   return 1;
+}
+
+// table.sort, and table.insert / table.remove at a position, move elements in C, where neither
+// the count hook nor the interruption reaches (sorting 2e6 numbers took a second in one call;
+// inserting at the front of 2e6 took 10 ms a call, a few instructions a pass): each call is
+// charged first for the elements it may touch, so one the budget cannot pay never starts.
+constexpr double kSortInstructionsPerCompare = 4;
+int l_sort(lua_State* L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  const auto n = static_cast<double>(luaL_len(L, 1));
+  if (n > 1) charge_budget(L, static_cast<std::uint64_t>(kSortInstructionsPerCompare * n * std::log2(n)));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, 0);
+  return 0;
+}
+
+int l_shift(lua_State* L) {  // insert(t, pos, v) and remove(t, pos): up to #t elements moved
+  const int positioned = lua_upvalueindex(2);
+  if (lua_type(L, 1) == LUA_TTABLE && lua_gettop(L) >= static_cast<int>(lua_tointeger(L, positioned)))
+    charge_budget(L, 2 * static_cast<std::uint64_t>(std::max<lua_Integer>(0, luaL_len(L, 1))));
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
 }
 
 // setmetatable without finalizers: Lua runs __gc with hooks off, so the budget cannot stop one
@@ -365,16 +457,24 @@ int l_setup(lua_State* L) {
   lua_pushnil(L);
   lua_setfield(L, -2, "dump");
   wrap_field(L, lua_gettop(L), "rep", l_rep);  // the strings' methods: ("x"):rep(n)
+  replace_pattern_functions(L, -1);             // ("x"):find(p) too
   lua_pop(L, 1);
   lua_pushliteral(L, "");
   lua_getmetatable(L, -1);
   lua_pushliteral(L, "locked");
   lua_setfield(L, -2, "__metatable");
   lua_pop(L, 2);
-  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});  // rep: wrapped above
+  push_library_copy(L, LUA_STRLIBNAME, luaopen_string, {"dump"});  // rep, find ...: replaced above
   lua_setfield(L, base, "string");
   push_library_copy(L, LUA_TABLIBNAME, luaopen_table, {});
   wrap_field(L, lua_gettop(L), "move", l_move);
+  wrap_field(L, lua_gettop(L), "sort", l_sort);
+  for (const auto& [name, positioned] : {std::pair{"insert", 3}, std::pair{"remove", 2}}) {
+    lua_getfield(L, -1, name);
+    lua_pushinteger(L, positioned);  // the argument count that names a position
+    lua_pushcclosure(L, l_shift, 2);
+    lua_setfield(L, -2, name);
+  }
   lua_setfield(L, base, "table");
   push_library_copy(L, LUA_MATHLIBNAME, luaopen_math, {});
   lua_pushcfunction(L, l_random);
@@ -421,9 +521,23 @@ int l_setup(lua_State* L) {
 void arm_budget(Context& c, lua_State* thread) {
   c.budget_left = c.options.instruction_budget;
   c.budget_exhausted = false;
+  c.interrupted = false;
   const auto interval = static_cast<int>(std::min<std::uint64_t>(
       kHookInterval, std::max<std::uint64_t>(1, c.options.instruction_budget)));
   lua_sethook(thread, count_hook, LUA_MASKCOUNT, interval);
+}
+
+void charge_budget(lua_State* L, std::uint64_t instructions) {
+  Context& c = context(L);
+  if (!c.budget_exhausted) {
+    if (spend(c, instructions)) return;
+    lua_Debug ar;
+    const char* file = nullptr;
+    int line = 0;
+    locate(L, 1, &ar, file, line);
+    set_fatal_message(c, file, line, "instructions, counting library calls by their work,");
+  }
+  raise_fatal(L, c);
 }
 
 void push_new_env(lua_State* L, Context& c) {
@@ -444,7 +558,7 @@ void push_new_env(lua_State* L, Context& c) {
 
 void open_sandbox(Context& c) {
   c.memory.limit = c.options.memory_limit;
-  lua_State* L = lua_newstate(limited_alloc, &c.memory);
+  lua_State* L = lua_newstate(limited_alloc, &c);
   if (!L)
     throw ScriptError("cannot create the Lua interpreter (memory_limit too small?)",
                       c.display_name(), 0, "");
