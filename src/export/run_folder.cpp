@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "export/csv_table.hpp"
+#include "export/run_schema.hpp"
 
 namespace rainslide::exporter {
 
@@ -33,20 +34,20 @@ auto optional_real(const CsvTable& t, std::string_view name) {
 }
 
 std::vector<TimeseriesRow> read_timeseries(const CsvTable& t) {
-  const auto c_step = t.column("step"), c_rain = t.column("rain_time"),
-             c_dyn = t.column("dynamics_time"), c_ke = t.column("kinetic_energy"),
-             c_moving = t.column("moving"), c_trig = t.column("triggered"),
-             c_left = t.column("left"), c_on = t.column("on_slope"),
-             c_speed = t.column("mean_speed_moving"), c_water = t.column("total_water"),
-             c_mus = t.column("mean_static_friction"), c_mud = t.column("mean_dynamic_friction"),
-             c_rain_i = t.column("rain_intensity"), c_events = t.column("events");
+  const auto c_step = t.column(schema::timeseries::step), c_rain = t.column(schema::timeseries::rain_time),
+             c_dyn = t.column(schema::timeseries::dynamics_time), c_ke = t.column(schema::timeseries::kinetic_energy),
+             c_moving = t.column(schema::timeseries::moving), c_trig = t.column(schema::timeseries::triggered),
+             c_left = t.column(schema::timeseries::left), c_on = t.column(schema::timeseries::on_slope),
+             c_speed = t.column(schema::timeseries::mean_speed_moving), c_water = t.column(schema::timeseries::total_water),
+             c_mus = t.column(schema::timeseries::mean_static_friction), c_mud = t.column(schema::timeseries::mean_dynamic_friction),
+             c_rain_i = t.column(schema::timeseries::rain_intensity), c_events = t.column(schema::timeseries::events);
   // Columns of the water model: absent from folders written before it, then NaN.
-  const auto runoff = optional_real(t, "runoff"), saturation = optional_real(t, "mean_saturation"),
-             pressure = optional_real(t, "mean_pore_pressure_ratio"),
-             max_pressure = optional_real(t, "max_pore_pressure_ratio"),
-             min_fs = optional_real(t, "min_factor_of_safety"),
-             mean_fs = optional_real(t, "mean_factor_of_safety"),
-             below_one = optional_real(t, "below_one");
+  const auto runoff = optional_real(t, schema::timeseries::runoff), saturation = optional_real(t, schema::timeseries::mean_saturation),
+             pressure = optional_real(t, schema::timeseries::mean_pore_pressure_ratio),
+             max_pressure = optional_real(t, schema::timeseries::max_pore_pressure_ratio),
+             min_fs = optional_real(t, schema::timeseries::min_factor_of_safety),
+             mean_fs = optional_real(t, schema::timeseries::mean_factor_of_safety),
+             below_one = optional_real(t, schema::timeseries::below_one);
   std::vector<TimeseriesRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& o = rows[r];
@@ -77,12 +78,12 @@ std::vector<TimeseriesRow> read_timeseries(const CsvTable& t) {
 }
 
 std::vector<engine::EventRecord> read_events(const CsvTable& t) {
-  const auto c_id = t.column("id"), c_trig = t.column("trigger_time"),
-             c_start = t.column("start_dynamics_time"), c_end = t.column("end_dynamics_time"),
-             c_dur = t.column("duration"), c_part = t.column("particles"),
-             c_left = t.column("left"), c_peak = t.column("peak_kinetic_energy"),
-             c_int = t.column("kinetic_energy_integral"), c_first = t.column("first_particle"),
-             c_fx = t.column("first_x"), c_fy = t.column("first_y");
+  const auto c_id = t.column(schema::events::id), c_trig = t.column(schema::events::trigger_time),
+             c_start = t.column(schema::events::start_dynamics_time), c_end = t.column(schema::events::end_dynamics_time),
+             c_dur = t.column(schema::events::duration), c_part = t.column(schema::events::particles),
+             c_left = t.column(schema::events::left), c_peak = t.column(schema::events::peak_kinetic_energy),
+             c_int = t.column(schema::events::kinetic_energy_integral), c_first = t.column(schema::events::first_particle),
+             c_fx = t.column(schema::events::first_x), c_fy = t.column(schema::events::first_y);
   std::vector<engine::EventRecord> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& e = rows[r];
@@ -103,9 +104,9 @@ std::vector<engine::EventRecord> read_events(const CsvTable& t) {
 }
 
 std::vector<engine::TriggerRecord> read_triggers(const CsvTable& t) {
-  const auto c_rain = t.column("rain_time"), c_dyn = t.column("dynamics_time"),
-             c_part = t.column("particle"), c_event = t.column("event"), c_x = t.column("x"),
-             c_y = t.column("y");
+  const auto c_rain = t.column(schema::triggers::rain_time), c_dyn = t.column(schema::triggers::dynamics_time),
+             c_part = t.column(schema::triggers::particle), c_event = t.column(schema::triggers::event), c_x = t.column(schema::triggers::x),
+             c_y = t.column(schema::triggers::y);
   std::vector<engine::TriggerRecord> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& g = rows[r];
@@ -120,13 +121,13 @@ std::vector<engine::TriggerRecord> read_triggers(const CsvTable& t) {
 }
 
 std::vector<ParticleRow> read_particles(const CsvTable& t) {
-  const auto c_id = t.column("id"), c_x0 = t.column("x0"), c_y0 = t.column("y0"),
-             c_x = t.column("x"), c_y = t.column("y"), c_vx = t.column("vx"),
-             c_vy = t.column("vy"), c_mass = t.column("mass"), c_water = t.column("water"),
-             c_status = t.column("status");
+  const auto c_id = t.column(schema::particles::id), c_x0 = t.column(schema::particles::x0), c_y0 = t.column(schema::particles::y0),
+             c_x = t.column(schema::particles::x), c_y = t.column(schema::particles::y), c_vx = t.column(schema::particles::vx),
+             c_vy = t.column(schema::particles::vy), c_mass = t.column(schema::particles::mass), c_water = t.column(schema::particles::water),
+             c_status = t.column(schema::particles::status);
   // The water model's columns: absent from folders written before it, then NaN.
-  const auto saturation = optional_real(t, "saturation"),
-             pressure = optional_real(t, "pore_pressure_ratio");
+  const auto saturation = optional_real(t, schema::particles::saturation),
+             pressure = optional_real(t, schema::particles::pore_pressure_ratio);
   std::vector<ParticleRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& p = rows[r];
@@ -151,8 +152,8 @@ std::vector<ParticleRow> read_particles(const CsvTable& t) {
 }
 
 std::vector<TriggerVsSlopeRow> read_trigger_vs_slope(const CsvTable& t) {
-  const auto c_slope = t.column("slope_angle"), c_time = t.column("trigger_time"),
-             c_pred = t.column("predicted");
+  const auto c_slope = t.column(schema::trigger_vs_slope::slope_angle), c_time = t.column(schema::trigger_vs_slope::trigger_time),
+             c_pred = t.column(schema::trigger_vs_slope::predicted);
   std::vector<TriggerVsSlopeRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     rows[r].slope_angle = t.real(r, c_slope);
@@ -174,6 +175,20 @@ RunInfo read_run_json(const fs::path& file) {
   }
   if (!j.is_object()) throw std::runtime_error(file.string() + ":1: expected a JSON object");
   RunInfo info;
+  // Before any other field: a folder of a layout this build does not know is refused whole.
+  if (j.contains("schema")) {
+    const auto& v = j.at("schema");
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 1)
+      throw std::runtime_error(file.string() + ": field 'schema': expected a version number >= 1, not " +
+                               v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+    const auto version = v.get<std::int64_t>();
+    if (version > schema::kRunFolderVersion)
+      throw std::runtime_error(file.string() + ": run folder schema " + std::to_string(version) +
+                               ": this build of rainslide reads schemas 1 to " +
+                               std::to_string(schema::kRunFolderVersion) +
+                               " (the folder was written by a newer rainslide; plot it with that)");
+    info.schema = static_cast<int>(version);
+  }
   const auto field = [&](const char* name, auto& out) {
     if (!j.contains(name)) return;  // older writers may omit some fields
     try {
@@ -242,7 +257,7 @@ RunData read_run_folder(const fs::path& folder) {
   RunData run;
   run.folder = folder;
   int found = 0;
-  const auto load = [&](const char* name, bool& has, auto reader, auto& out) {
+  const auto load = [&](std::string_view name, bool& has, auto reader, auto& out) {
     const fs::path file = folder / name;
     if (!fs::exists(file, ec)) {
       run.notes.push_back(std::string(name) + " not found in " + folder.string());
@@ -268,12 +283,12 @@ RunData read_run_folder(const fs::path& folder) {
     run.notes.push_back("run.json not found in " + folder.string() +
                         ": scenario, seed and version unknown");
   }
-  load("timeseries.csv", run.has_timeseries, read_timeseries, run.timeseries);
-  load("events.csv", run.has_events, read_events, run.events);
-  load("triggers.csv", run.has_triggers, read_triggers, run.triggers);
-  load("particles.csv", run.has_particles, read_particles, run.particles);
+  load(schema::timeseries::kFile, run.has_timeseries, read_timeseries, run.timeseries);
+  load(schema::events::kFile, run.has_events, read_events, run.events);
+  load(schema::triggers::kFile, run.has_triggers, read_triggers, run.triggers);
+  load(schema::particles::kFile, run.has_particles, read_particles, run.particles);
   // trigger_vs_slope.csv only comes from the Fig. 3b scenario: its absence is not worth a note.
-  const fs::path tvs = folder / "trigger_vs_slope.csv";
+  const fs::path tvs = folder / schema::trigger_vs_slope::kFile;
   if (fs::exists(tvs, ec)) {
     const CsvTable table = CsvTable::read(tvs);
     run.trigger_vs_slope = read_trigger_vs_slope(table);

@@ -16,6 +16,8 @@ namespace rainslide::exporter {
 
 // run.json: who made the run and how.
 struct RunInfo {
+  int schema = 1;              // the folder's layout (run.json "schema"; 1 when absent: a folder
+                               // written before the field), at most schema::kRunFolderVersion
   std::string scenario;
   std::uint64_t seed = 0;
   std::string version;
@@ -77,7 +79,8 @@ struct RunData {
 // Reads every known file of `folder`. Columns are found by header name (extra columns are
 // ignored, so the writer may add some). Throws std::runtime_error naming the file and line on a
 // malformed row or a missing column, when `folder` is not a directory, or when it holds none of
-// the known files. A missing file is not an error: it is noted in RunData::notes.
+// the known files, or when run.json names a schema newer than schema::kRunFolderVersion (the
+// message gives both versions). A missing file is not an error: it is noted in RunData::notes.
 RunData read_run_folder(const std::filesystem::path& folder);
 
 // "resting" | "moving" | "left"; throws std::invalid_argument otherwise.

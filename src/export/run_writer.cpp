@@ -12,6 +12,7 @@
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
 #include "export/number_format.hpp"
+#include "export/run_schema.hpp"
 #include "export/xyz.hpp"
 
 namespace rainslide::exporter {
@@ -73,6 +74,14 @@ void put_row(std::ostream& out, const Values&... values) {
   out << '\n';
 }
 
+// A row of a schema file: one value per column, checked when it is compiled.
+template <std::size_t N, class... Values>
+void put_record(std::ostream& out, const std::array<std::string_view, N>& /*columns*/,
+                const Values&... values) {
+  static_assert(sizeof...(Values) == N, "a row has one value per column of its schema");
+  put_row(out, values...);
+}
+
 const char* status_name(engine::ParticleStatus s) {
   switch (s) {
     case engine::ParticleStatus::kResting: return "resting";
@@ -83,7 +92,7 @@ const char* status_name(engine::ParticleStatus s) {
 }
 
 void put_event(std::ostream& out, const engine::EventRecord& e) {
-  put_row(out, e.id, e.trigger_time, e.start_dynamics_time, e.end_dynamics_time, e.duration,
+  put_record(out, schema::events::kColumns, e.id, e.trigger_time, e.start_dynamics_time, e.end_dynamics_time, e.duration,
           e.particles, e.left, e.peak_kinetic_energy, e.kinetic_energy_integral, e.first_particle,
           e.first_x, e.first_y);
 }
@@ -99,13 +108,9 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
   timeseries_ = open_file(dir_ / "timeseries.csv");
   events_ = open_file(dir_ / "events.csv");
   triggers_ = open_file(dir_ / "triggers.csv");
-  timeseries_ << "step,rain_time,dynamics_time,kinetic_energy,moving,triggered,left,on_slope,"
-                 "mean_speed_moving,total_water,mean_static_friction,mean_dynamic_friction,"
-                 "rain_intensity,events,runoff,mean_saturation,mean_pore_pressure_ratio,"
-                 "max_pore_pressure_ratio,min_factor_of_safety,mean_factor_of_safety,below_one\n";
-  events_ << "id,trigger_time,start_dynamics_time,end_dynamics_time,duration,particles,left,"
-             "peak_kinetic_energy,kinetic_energy_integral,first_particle,first_x,first_y\n";
-  triggers_ << "rain_time,dynamics_time,particle,event,x,y\n";
+  timeseries_ << schema::header(schema::timeseries::kColumns);
+  events_ << schema::header(schema::events::kColumns);
+  triggers_ << schema::header(schema::triggers::kColumns);
   if (info_.frame_interval > 0) {
     frames_ = open_file(dir_ / "frames.xyz");
     next_frame_ = sim.observables().rain_time;
@@ -136,7 +141,7 @@ void RunWriter::write_step(const engine::Simulation& sim) {
   if (active || o.step == 0 || ++quiet_since_row_ >= info_.quiet_stride) {
     quiet_since_row_ = 0;
     const auto& slope = sim.slope_state();
-    put_row(timeseries_, o.step, o.rain_time, o.dynamics_time, o.kinetic_energy, o.moving,
+    put_record(timeseries_, schema::timeseries::kColumns, o.step, o.rain_time, o.dynamics_time, o.kinetic_energy, o.moving,
             o.triggered, o.left, o.on_slope, o.mean_speed_moving, o.total_water,
             slope.mean_static_friction, slope.mean_dynamic_friction, o.rain_intensity, o.events,
             o.runoff, slope.mean_saturation, slope.mean_pore_pressure_ratio,
@@ -146,7 +151,7 @@ void RunWriter::write_step(const engine::Simulation& sim) {
   const auto& triggers = sim.triggers();
   for (; triggers_written_ < triggers.size(); ++triggers_written_) {
     const auto& t = triggers[triggers_written_];
-    put_row(triggers_, t.rain_time, t.dynamics_time, t.particle, t.event, t.x, t.y);
+    put_record(triggers_, schema::triggers::kColumns, t.rain_time, t.dynamics_time, t.particle, t.event, t.x, t.y);
   }
   const auto& events = sim.events();
   for (; events_written_ < events.size() && !events[events_written_].ongoing(); ++events_written_)
@@ -208,10 +213,10 @@ void RunWriter::snapshot(const engine::Simulation& sim, const std::string& statu
   std::string failure;
   try {
     std::ostringstream particles;
-    particles << "id,x0,y0,x,y,vx,vy,mass,water,status,saturation,pore_pressure_ratio\n";
+    particles << schema::header(schema::particles::kColumns);
     const auto& p = sim.particles();
     for (int i = 0; i < p.size(); ++i)
-      put_row(particles, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.dry_mass[i],
+      put_record(particles, schema::particles::kColumns, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.dry_mass[i],
               p.water[i], status_name(p.status[i]), sim.saturation_at(i), p.pore_pressure_ratio[i]);
     write_whole(dir_ / "particles.csv", particles.str());
   } catch (const OutputError& error) {
@@ -232,6 +237,7 @@ void RunWriter::snapshot(const engine::Simulation& sim, const std::string& statu
 void RunWriter::write_run_json(const engine::Simulation& sim, const std::string& status,
                                const std::string& message, double wall_seconds) {
   nlohmann::ordered_json json;
+  json["schema"] = schema::kRunFolderVersion;
   json["scenario"] = info_.scenario;
   json["seed"] = sim.params().seed;
   json["version"] = info_.version;

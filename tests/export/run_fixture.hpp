@@ -13,6 +13,8 @@
 
 #include <unistd.h>
 
+#include "export/run_schema.hpp"
+
 namespace rainslide::test {
 
 namespace fs = std::filesystem;
@@ -57,6 +59,7 @@ struct FixtureSpec {
   bool water_columns = false;
   bool no_capacity = false;    // with water_columns: hydrology "unbounded", saturation and r_u 0
   int rain_stops_at_row = -1;  // rows from this one on have rain_intensity 0 (>= 0)
+  int schema = 0;              // run.json "schema"; 0: not written (a folder of version 1)
 };
 
 // Counts the tests can check against.
@@ -81,7 +84,9 @@ inline FixtureCounts write_run_folder(const fs::path& dir, const FixtureSpec& sp
   FixtureCounts c;
   fs::create_directories(dir);
   std::ostringstream json;
-  json << "{\"scenario\": \"" << spec.scenario << "\", \"seed\": " << spec.seed
+  json << "{";
+  if (spec.schema != 0) json << "\"schema\": " << spec.schema << ", ";
+  json << "\"scenario\": \"" << spec.scenario << "\", \"seed\": " << spec.seed
        << ", \"version\": \"0.1.0-test\", \"until\": 300, ";
   if (!spec.reading.empty()) json << "\"reading\": \"" << spec.reading << "\", ";
   json << "\"status\": \"completed\", "
@@ -97,13 +102,11 @@ inline FixtureCounts write_run_folder(const fs::path& dir, const FixtureSpec& sp
   write_text(dir / "run.json", json.str());
 
   std::ostringstream ts;
-  ts << "step,rain_time,dynamics_time,kinetic_energy,moving,triggered,left,on_slope,"
-        "mean_speed_moving,total_water,mean_static_friction,mean_dynamic_friction,"
-        "rain_intensity,events";
-  if (spec.water_columns)
-    ts << ",runoff,mean_saturation,mean_pore_pressure_ratio,max_pore_pressure_ratio,"
-          "min_factor_of_safety,mean_factor_of_safety,below_one";
-  ts << "\n";
+  namespace schema = exporter::schema;
+  // The older layout is the columns before the water model's.
+  ts << schema::header(schema::timeseries::kColumns,
+                       spec.water_columns ? schema::timeseries::kColumns.size()
+                                          : schema::timeseries::kRequired);
   int step = 0;
   double rain = 0, dyn = 0;
   const auto row = [&](double ke, int moving) {
@@ -162,7 +165,7 @@ inline FixtureCounts write_run_folder(const fs::path& dir, const FixtureSpec& sp
   write_text(dir / "timeseries.csv", ts.str());
 
   std::ostringstream tr;
-  tr << "rain_time,dynamics_time,particle,event,x,y\n";
+  tr << schema::header(schema::triggers::kColumns);
   double t = 1.0;
   const int intervals = spec.triggers - 1;
   int positive = 0;
@@ -183,8 +186,7 @@ inline FixtureCounts write_run_folder(const fs::path& dir, const FixtureSpec& sp
   write_text(dir / "triggers.csv", tr.str());
 
   std::ostringstream ev;
-  ev << "id,trigger_time,start_dynamics_time,end_dynamics_time,duration,particles,left,"
-        "peak_kinetic_energy,kinetic_energy_integral,first_particle,first_x,first_y\n";
+  ev << schema::header(schema::events::kColumns);
   // Sizes 1..40 with N(>= s) falling roughly as s^-1: size s appears floor(40/s) - floor(40/(s+1)) times.
   int id = 0;
   for (int s = 1; s <= 40; ++s) {
@@ -199,8 +201,9 @@ inline FixtureCounts write_run_folder(const fs::path& dir, const FixtureSpec& sp
   write_text(dir / "events.csv", ev.str());
 
   std::ostringstream pa;
-  pa << "id,x0,y0,x,y,vx,vy,mass,water,status"
-     << (spec.water_columns ? ",saturation,pore_pressure_ratio" : "") << "\n";
+  pa << schema::header(schema::particles::kColumns, spec.water_columns
+                                                        ? schema::particles::kColumns.size()
+                                                        : schema::particles::kRequired);
   int pid = 0;
   for (int i = 0; i < spec.grid_nx; ++i)
     for (int j = 0; j < spec.grid_ny; ++j) {
