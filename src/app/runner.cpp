@@ -103,7 +103,7 @@ Runner::Runner(RunOptions options, bool replaying)
   std::vector<std::string> frame_warnings;  // logged once the log exists
   if (!options_.initial_frames.empty())
     simulation_ = std::make_unique<engine::Simulation>(
-        params, exporter::read_last_xyz_frame(options_.initial_frames, params.mass, &frame_warnings));
+        params, exporter::read_start_frame(options_.initial_frames, params, &frame_warnings));
   else
     simulation_ = std::make_unique<engine::Simulation>(params);
   if (!options_.out_dir.empty()) {

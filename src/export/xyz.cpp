@@ -1,12 +1,14 @@
 // Extended XYZ: the format OVITO and ASE read, one frame per block.
 #include "export/xyz.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -16,6 +18,23 @@
 #include "export/number_format.hpp"
 
 namespace rainslide::exporter {
+
+namespace {
+
+// A string value of the comment line, quoted: '"' and '\\' escaped, and line breaks too, so a
+// scenario path with a newline cannot end the comment line early.
+void put_quoted(std::ostream& out, const std::string& text) {
+  out << '"';
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out << '\\' << c;
+    else if (c == '\n') out << "\\n";
+    else if (c == '\r') out << "\\r";
+    else out << c;
+  }
+  out << '"';
+}
+
+}  // namespace
 
 void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std::string& scenario) {
   const auto& p = sim.particles();
@@ -28,7 +47,9 @@ void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std
   put_number(out, o.dynamics_time);
   out << " rain_time=";
   put_number(out, o.rain_time);
-  out << " step=" << o.step << " scenario=\"" << scenario << "\" seed=" << params.seed << " pbc=\""
+  out << " step=" << o.step << " scenario=";
+  put_quoted(out, scenario);
+  out << " seed=" << params.seed << " pbc=\""
       << (params.downslope == engine::DownslopeBoundary::kPeriodic ? 'T' : 'F') << ' '
       << (params.lateral == engine::LateralBoundary::kPeriodic ? 'T' : 'F') << " F\""
       << " units=\"" << engine::units_name(params.units) << "\"\n";
@@ -51,6 +72,54 @@ void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std
 
 namespace {
 
+// Bounds on what a comment line may declare: a property of more components than this is not a
+// particle field (and the sum of the counts must not wrap).
+constexpr std::size_t kMaxPropertyCount = 1 << 16;
+
+// The key=value pairs of an extended XYZ comment line, left to right. A value is a word or a
+// quoted string ('\' escapes the next character); a key without '=' is a flag (value "T").
+// Throws std::invalid_argument for an unterminated quote.
+std::map<std::string, std::string, std::less<>> comment_pairs(const std::string& comment) {
+  std::map<std::string, std::string, std::less<>> pairs;
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  std::size_t i = 0;
+  const std::size_t n = comment.size();
+  while (i < n) {
+    while (i < n && space(comment[i])) ++i;
+    if (i == n) break;
+    std::string key;
+    while (i < n && !space(comment[i]) && comment[i] != '=') key += comment[i++];
+    if (i == n || comment[i] != '=') {
+      pairs.emplace(std::move(key), "T");
+      continue;
+    }
+    ++i;  // '='
+    std::string value;
+    if (i < n && comment[i] == '"') {
+      ++i;
+      bool closed = false;
+      while (i < n) {
+        const char c = comment[i++];
+        if (c == '"') {
+          closed = true;
+          break;
+        }
+        if (c == '\\' && i < n) {
+          const char e = comment[i++];
+          value += e == 'n' ? '\n' : e == 'r' ? '\r' : e;
+        } else {
+          value += c;
+        }
+      }
+      if (!closed) throw std::invalid_argument("unterminated quoted value of '" + key + "'");
+    } else {
+      while (i < n && !space(comment[i])) value += comment[i++];
+    }
+    pairs.emplace(std::move(key), std::move(value));  // the first of a repeated key counts
+  }
+  return pairs;
+}
+
 // Where each property of a Properties=name:type:count:... spec sits on a particle line.
 struct PropertyColumns {
   struct Slot {
@@ -64,25 +133,9 @@ struct PropertyColumns {
   }
 };
 
-// The Properties= value of a comment line (extended XYZ's default when there is none); throws
-// std::invalid_argument for a spec that is not name:type:count triples.
-PropertyColumns parse_properties(const std::string& comment) {
-  std::string spec = "species:S:1:pos:R:3";
-  const std::string key = "Properties=";
-  for (std::size_t at = comment.find(key); at != std::string::npos;
-       at = comment.find(key, at + 1)) {
-    if (at > 0 && !std::isspace(static_cast<unsigned char>(comment[at - 1]))) continue;
-    std::size_t begin = at + key.size(), end = 0;
-    if (begin < comment.size() && comment[begin] == '"') {
-      end = comment.find('"', ++begin);
-      if (end == std::string::npos) throw std::invalid_argument("unterminated Properties value");
-    } else {
-      end = comment.find_first_of(" \t", begin);
-      if (end == std::string::npos) end = comment.size();
-    }
-    spec = comment.substr(begin, end - begin);
-    break;
-  }
+// A Properties= spec (extended XYZ's default when there is none); throws std::invalid_argument
+// for a spec that is not name:type:count triples.
+PropertyColumns parse_properties(const std::string& spec) {
   PropertyColumns columns;
   std::vector<std::string> parts;
   for (std::size_t begin = 0;;) {
@@ -97,29 +150,89 @@ PropertyColumns parse_properties(const std::string& comment) {
     std::size_t count = 0;
     const auto& c = parts[k + 2];
     const auto result = std::from_chars(c.data(), c.data() + c.size(), count);
-    if (result.ec != std::errc() || result.ptr != c.data() + c.size() || count == 0)
+    if (result.ec != std::errc() || result.ptr != c.data() + c.size() || count == 0 ||
+        count > kMaxPropertyCount)
       throw std::invalid_argument("Properties '" + spec + "': count '" + c + "' of '" + parts[k] +
-                                  "' is not a positive integer");
-    columns.slots[parts[k]] = {columns.fields, count};
+                                  "' is not an integer in [1, " +
+                                  std::to_string(kMaxPropertyCount) + "]");
+    if (!columns.slots.emplace(parts[k], PropertyColumns::Slot{columns.fields, count}).second)
+      throw std::invalid_argument("Properties '" + spec + "': '" + parts[k] + "' is named twice");
     columns.fields += count;
   }
   return columns;
 }
 
+// The numbers of a whitespace-separated value (Lattice, Origin); nullopt when one is not a
+// finite number or there are not `count` of them.
+std::optional<std::vector<double>> numbers(const std::string& value, std::size_t count) {
+  std::vector<double> out;
+  std::istringstream words(value);
+  for (std::string w; words >> w;) {
+    double v = 0;
+    const auto result = std::from_chars(w.data(), w.data() + w.size(), v);
+    if (result.ec != std::errc() || result.ptr != w.data() + w.size() || !std::isfinite(v))
+      return std::nullopt;
+    out.push_back(v);
+  }
+  if (out.size() != count) return std::nullopt;
+  return out;
+}
+
+// Lattice, Origin and pbc of a comment line; throws std::invalid_argument saying what a
+// rainslide slope needs of them.
+XyzBox parse_box(const std::map<std::string, std::string, std::less<>>& pairs) {
+  XyzBox box;
+  if (const auto it = pairs.find("Lattice"); it != pairs.end()) {
+    const auto v = numbers(it->second, 9);
+    if (!v)
+      throw std::invalid_argument("Lattice=\"" + it->second +
+                                  "\" is not 9 finite numbers (three cell vectors)");
+    const auto& a = *v;
+    // The slope is a rectangle with its length along x and its width along y.
+    if (!(a[0] > 0) || a[1] != 0 || a[2] != 0 || a[3] != 0 || !(a[4] > 0) || a[5] != 0)
+      throw std::invalid_argument(
+          "Lattice=\"" + it->second +
+          "\": a slope is a rectangle along x and y, \"L 0 0 0 W 0 ...\" with L, W > 0");
+    box.lattice = std::array<double, 2>{a[0], a[4]};
+  }
+  if (const auto it = pairs.find("Origin"); it != pairs.end()) {
+    const auto v = numbers(it->second, 3);
+    if (!v) throw std::invalid_argument("Origin=\"" + it->second + "\" is not 3 finite numbers");
+    if ((*v)[0] != 0 || (*v)[1] != 0)
+      throw std::invalid_argument("Origin=\"" + it->second +
+                                  "\": the slope starts at x = y = 0 (move the frame there)");
+  }
+  if (const auto it = pairs.find("pbc"); it != pairs.end()) {
+    std::vector<bool> flags;
+    std::istringstream words(it->second);
+    for (std::string w; words >> w;) {
+      if (w == "T" || w == "True" || w == "true" || w == "1") flags.push_back(true);
+      else if (w == "F" || w == "False" || w == "false" || w == "0") flags.push_back(false);
+      else flags.clear(), flags.resize(4);  // not a flag: refused below
+    }
+    if (flags.size() != 3)
+      throw std::invalid_argument("pbc=\"" + it->second + "\" is not three flags T or F (x y z)");
+    box.periodic = std::array<bool, 2>{flags[0], flags[1]};
+  }
+  return box;
+}
+
+std::string flag(bool periodic) { return periodic ? "T" : "F"; }
+
 }  // namespace
 
-engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
-                                      std::vector<std::string>* warnings) {
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
+XyzFrame read_last_xyz_frame(std::istream& in, const std::string& name, double default_mass,
+                             std::vector<std::string>* warnings) {
   struct Row {
     double x, y, vx, vy, mass, water, pore_pressure_ratio;
     bool moving;
   };
   std::vector<Row> last;
+  XyzBox last_box;
+  long last_comment = 0;
   std::string line;
   long line_number = 0;
-  auto where = [&] { return file.string() + ":" + std::to_string(line_number) + ": "; };
+  auto where = [&] { return name + ":" + std::to_string(line_number) + ": "; };
   auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
   // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
   // whole one before it, with a warning; anywhere else, or with no whole frame, it is an error.
@@ -133,12 +246,14 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
   bool complete = true;
   while (complete && std::getline(in, line)) {
     ++line_number;
-    if (line.empty()) continue;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     long count = 0;
     try {
-      count = std::stol(line);
+      std::size_t used = 0;
+      count = std::stol(line, &used);
+      if (line.find_first_not_of(" \t\r", used) != std::string::npos) throw std::invalid_argument("");
     } catch (const std::exception&) {
-      fail("expected the particle count of a frame");
+      fail("expected the particle count of a frame, not '" + line.substr(0, 40) + "'");
     }
     if (count < 0) fail("negative particle count");
     // Before anything is reserved: a count line is the file's word, not a size to trust.
@@ -152,11 +267,16 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       break;
     }
     ++line_number;
+    const long comment_line = line_number;
     // Properties by name, so files with more (or fewer) of them read as well; what a frame does
     // not carry takes its default (mass: default_mass; water, r_u, velocity: 0; resting).
     PropertyColumns columns;
+    XyzBox box;
     try {
-      columns = parse_properties(line);
+      const auto pairs = comment_pairs(line);
+      const auto spec = pairs.find("Properties");
+      columns = parse_properties(spec == pairs.end() ? "species:S:1:pos:R:3" : spec->second);
+      box = parse_box(pairs);
     } catch (const std::invalid_argument& e) {
       fail(e.what());
     }
@@ -184,9 +304,7 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       for (std::string w; words >> w;) fields.push_back(std::move(w));
       if (fields.size() < columns.fields)
         fail("malformed particle line: " + std::to_string(fields.size()) +
-             " fields, Properties "
-             "names " +
-             std::to_string(columns.fields));
+             " fields, Properties names " + std::to_string(columns.fields));
       const auto real = [&](const PropertyColumns::Slot* slot, std::size_t component,
                             double fallback) {
         if (!slot) return fallback;
@@ -210,10 +328,17 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
       r.moving = real(moving, 0, 0) != 0;
       frame.push_back(r);
     }
-    if (complete) last = std::move(frame);
+    if (complete) {
+      last = std::move(frame);
+      last_box = box;
+      last_comment = comment_line;
+    }
   }
-  if (last.empty()) throw std::invalid_argument(file.string() + ": no frame with particles");
-  engine::Particles particles;
+  if (last.empty()) throw std::invalid_argument(name + ": no frame with particles");
+  XyzFrame out;
+  out.box = last_box;
+  out.comment_line = last_comment;
+  engine::Particles& particles = out.particles;
   particles.resize(static_cast<int>(last.size()));
   for (std::size_t k = 0; k < last.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
@@ -227,7 +352,53 @@ engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double 
     particles.status[i] =
         last[k].moving ? engine::ParticleStatus::kMoving : engine::ParticleStatus::kResting;
   }
-  return particles;
+  return out;
+}
+
+engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
+                                      std::vector<std::string>* warnings) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
+  return read_last_xyz_frame(in, file.string(), default_mass, warnings).particles;
+}
+
+void check_frame_box(const XyzFrame& frame, const engine::Params& params, const std::string& name) {
+  const std::string where = name + ":" + std::to_string(frame.comment_line) + ": ";
+  // The writer prints the slope with put_number (shortest round trip): equal means equal, up to
+  // what another tool's own formatting may round.
+  const auto same = [](double a, double b) {
+    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
+  };
+  if (const auto& l = frame.box.lattice;
+      l && (!same((*l)[0], params.slope_length) || !same((*l)[1], params.slope_width))) {
+    std::ostringstream m;
+    m << where << "the frame's Lattice is a slope of " << (*l)[0] << " x " << (*l)[1]
+      << ", the run's is slope_length = " << params.slope_length
+      << ", slope_width = " << params.slope_width << ": run with --set slope_length=" << (*l)[0]
+      << " --set slope_width=" << (*l)[1] << " (or the scenario the frame came from)";
+    throw std::invalid_argument(m.str());
+  }
+  if (const auto& p = frame.box.periodic) {
+    const bool downslope = params.downslope == engine::DownslopeBoundary::kPeriodic;
+    const bool lateral = params.lateral == engine::LateralBoundary::kPeriodic;
+    if ((*p)[0] != downslope || (*p)[1] != lateral)
+      throw std::invalid_argument(
+          where + "the frame's pbc=\"" + flag((*p)[0]) + " " + flag((*p)[1]) +
+          " ...\" (x downslope, y lateral) is not the run's boundaries (downslope " +
+          (downslope ? "periodic" : "open") + ", lateral " + (lateral ? "periodic" : "not periodic") +
+          "): run with --set downslope=" + ((*p)[0] ? "periodic" : "open") +
+          " --set lateral=" + ((*p)[1] ? "periodic" : "open") +
+          " (or the scenario the frame came from)");
+  }
+}
+
+engine::Particles read_start_frame(const std::filesystem::path& file, const engine::Params& params,
+                                   std::vector<std::string>* warnings) {
+  std::ifstream in(file);
+  if (!in) throw std::invalid_argument(file.string() + ": cannot open");
+  XyzFrame frame = read_last_xyz_frame(in, file.string(), params.mass, warnings);
+  check_frame_box(frame, params, file.string());
+  return std::move(frame.particles);
 }
 
 }  // namespace rainslide::exporter

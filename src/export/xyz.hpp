@@ -1,26 +1,58 @@
 // Extended XYZ frames (OVITO, ASE): writing a frame and reading the last one back.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/params.hpp"
 #include "engine/simulation.hpp"
 
 namespace rainslide::exporter {
 
 // One frame of the particles on the slope: species, id, pos, velo, force, mass, water, moving.
-// The comment line carries the lattice (slope length x width), both clocks, scenario and seed.
+// The comment line carries the lattice (slope length x width), pbc (downslope, lateral, z),
+// both clocks, scenario and seed.
 void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std::string& scenario);
 
-// The last frame of a file written by write_xyz_frame, as particles to start a run from
-// (ids renumbered 0..n-1 in file order). Throws std::invalid_argument naming file and line for
-// a file that does not parse (or a count beyond engine::kSizeLimits), engine::NumericalError
-// for a value that is not finite (inf, nan).
-// A last frame cut short by the end of the file is skipped for the whole one before it, with a
-// "FILE:LINE: ..." line in `warnings` (when given).
+// The slope a frame declares on its comment line. Lattice="L 0 0 0 W 0 c1 c2 c3" is the slope's
+// rectangle (x downslope, y across; the third vector is z's and says nothing of the slope);
+// pbc="X Y Z" (T or F) which of its edges wrap. Origin="x y z", when given, must put the
+// rectangle's corner at x = y = 0, where the slope starts.
+struct XyzBox {
+  std::optional<std::array<double, 2>> lattice;  // [length] slope_length, slope_width
+  std::optional<std::array<bool, 2>> periodic;   // downslope (x), lateral (y)
+};
+
+struct XyzFrame {
+  engine::Particles particles;  // ids renumbered 0..n-1 in file order
+  XyzBox box;
+  long comment_line = 0;        // the frame's comment line in the file (1-based)
+};
+
+// The last frame of an extended XYZ file (`name` stands for the file in messages). Properties
+// by name: what a frame does not carry takes its default (mass: default_mass; water, r_u,
+// velocity: 0; resting). Throws std::invalid_argument "NAME:LINE: ..." for a file that does not
+// parse (a count beyond engine::kSizeLimits, a Lattice that is not an axis-aligned rectangle,
+// a pbc that is not three T/F), engine::NumericalError for a value that is not finite.
+// A last frame cut short by the end of the input is skipped for the whole one before it, with a
+// "NAME:LINE: ..." line in `warnings` (when given).
+XyzFrame read_last_xyz_frame(std::istream& in, const std::string& name, double default_mass,
+                             std::vector<std::string>* warnings = nullptr);
+// Same, from a file.
 engine::Particles read_last_xyz_frame(const std::filesystem::path& file, double default_mass,
                                       std::vector<std::string>* warnings = nullptr);
+
+// The particles a run with `params` starts from (--from FILE): the last frame, whose Lattice and
+// pbc (when it has them) must be the run's slope: slope_length, slope_width, and the downslope
+// and lateral boundaries periodic or not. A frame of another slope is std::invalid_argument
+// naming both and the --set that would match them.
+engine::Particles read_start_frame(const std::filesystem::path& file, const engine::Params& params,
+                                   std::vector<std::string>* warnings = nullptr);
+// The check read_start_frame makes of the frame's box (`name` stands for its file).
+void check_frame_box(const XyzFrame& frame, const engine::Params& params, const std::string& name);
 
 }  // namespace rainslide::exporter
