@@ -169,8 +169,9 @@ RunInfo read_run_json(const fs::path& file) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.what() carries "at line L, column C".
+  } catch (const nlohmann::json::exception& e) {
+    // A syntax error (e.what() carries "at line L, column C"), or a number past a double
+    // (out_of_range 406, found by fuzzing), both named with the file.
     throw std::runtime_error(file.string() + ": " + e.what());
   }
   if (!j.is_object()) throw std::runtime_error(file.string() + ":1: expected a JSON object");

@@ -170,3 +170,14 @@ TEST_CASE("the water model's columns read back; a folder without them reads as N
   CHECK(old.timeseries[0].below_one == -1);
   CHECK(old.info->reading.empty());
 }
+
+TEST_CASE("a run.json number past a double is an error naming the file, not a crash",
+          "[export][reader]") {
+  // Found by fuzzing (fuzz/corpus/run_folder/finding-json-number-overflow.txt): the JSON
+  // library throws out_of_range, not parse_error, for 1e502, and it escaped unnamed.
+  const auto dir = test::scratch_dir("reader-json-overflow");
+  test::write_run_folder(dir);
+  test::write_text(dir / "run.json", "{\"until\": 790331013e50280421832}\n");
+  CHECK_THROWS_WITH(exporter::read_run_folder(dir),
+                    Catch::Contains("run.json: ") && Catch::Contains("number overflow"));
+}
