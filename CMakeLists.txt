@@ -13,6 +13,8 @@ endif()
 option(RAINSLIDE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAINSLIDE_BUILD_TESTS "Build the Catch2 test suite" ON)
 # Off: the engine's 2-lane SIMD code only (SSE2, what a CPU without AVX2 runs), for CI.
+# libFuzzer targets (fuzz/, preset "fuzz", tools/fuzz.sh); needs clang.
+option(RAINSLIDE_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 option(RAINSLIDE_AVX2 "Let the engine use AVX2 where the CPU has it (x86-64)" ON)
 
 # One warning set and one floating-point contract for every target: -ffp-contract=off keeps
@@ -53,4 +55,10 @@ if(RAINSLIDE_BUILD_TESTS)
   include(CTest)
   include(Catch)
   add_subdirectory(tests)
+endif()
+if(RAINSLIDE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "RAINSLIDE_FUZZ needs clang (libFuzzer): use the preset \"fuzz\"")
+endif()
+if(RAINSLIDE_BUILD_TESTS OR RAINSLIDE_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -1,0 +1,1 @@
+at(0, function() while true do end end)

@@ -1,0 +1,2 @@
+local storms = require "storms"
+hyetograph(storms.drizzle{ intensity = 0.3 })

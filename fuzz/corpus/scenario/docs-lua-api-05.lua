@@ -1,0 +1,2 @@
+rain(2)
+at(30, function() rain(0) end)

@@ -1,0 +1,1 @@
+when(function() return state.moving > 100 end, function() pause() end)

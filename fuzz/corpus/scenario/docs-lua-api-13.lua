@@ -1,0 +1,1 @@
+on_start(function() say("%d particles on the slope", state.particles) end)

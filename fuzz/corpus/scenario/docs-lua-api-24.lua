@@ -1,0 +1,3 @@
+say("hello")
+print("slope", param("slope_angle"))
+on_start(function() say("%d particles", state.particles) end)

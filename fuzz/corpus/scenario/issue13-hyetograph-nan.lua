@@ -1,0 +1,1 @@
+hyetograph{{0/0, 1}}

@@ -1,0 +1,6 @@
+on_start(function()
+  pcall(string.rep, "", 1 << 62)
+  pcall(table.move, {}, 1, 1e15, 2)
+  pcall(string.rep, "x", 1 << 40)
+  pcall(setmetatable, {}, { __gc = function() while true do end end })
+end)

@@ -1,0 +1,1 @@
+at(0, function() rain(1e308) end)

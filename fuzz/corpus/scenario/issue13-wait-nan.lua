@@ -1,0 +1,1 @@
+lesson(function() wait_until(0/0) end)
