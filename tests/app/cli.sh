@@ -83,6 +83,16 @@ printf '1\nProperties=species:S:1:pos:R:3\nP 1 x 0\n' > bad.xyz
 expect 2 "bad.xyz:3: malformed particle line: 'x' is not a number" -- "$bin" run sim1 --until 1 --out n --from bad.xyz
 printf '99999999999\nProperties=species:S:1:pos:R:3\nP 1 1 0\n' > huge.xyz
 expect 2 "huge.xyz:1: the frame's particle count = 99999999999 particles" -- "$bin" run sim1 --until 1 --out n --from huge.xyz
+# Standard extended XYZ as OVITO and ASE write it (no id, velo or mass); its Lattice and pbc
+# must be the run's slope (sim1: 100 x 50, open), else exit 2 with the --set that matches.
+printf '2\nLattice="100.0 0.0 0.0 0.0 50.0 0.0 0.0 0.0 1.0" Origin="0 0 0" Properties=species:S:1:pos:R:3\nSi 0.5 0.5 0\nSi 1.5 0.5 0\n' > ovito.xyz
+expect 0 "" -- "$bin" run sim1 --until 0.5 --out ov --from ovito.xyz --quiet
+grep -q '^1,.*,resting' ov/particles.csv || { echo "FAIL: ov/particles.csv lacks the frame's particles"; failures=$((failures + 1)); }
+printf '1\nLattice="10 0 0 0 5 0 0 0 0" Properties=species:S:1:pos:R:3 pbc="F F F"\nH 0.5 0.5 0\n' > ase.xyz
+expect 2 "ase.xyz:2: the frame's Lattice is a slope of 10 x 5.*--set slope_length=10 --set slope_width=5" -- "$bin" run sim1 --until 1 --out n --from ase.xyz
+printf '1\nLattice="100 0 0 0 50 0 0 0 0" Properties=species:S:1:pos:R:3 pbc="T F F"\nH 0.5 0.5 0\n' > wrap.xyz
+expect 2 "wrap.xyz:2: the frame's pbc=\"T F ...\"" -- "$bin" run sim1 --until 1 --out n --from wrap.xyz
+[ ! -e n ] || { echo "FAIL: a refused --from wrote a folder"; failures=$((failures + 1)); }
 # Headless text: a scenario's controls are shown escaped and never reach the terminal raw.
 printf 'scenario { name = "s" }\nset { grid_nx = 4, grid_ny = 4 }\nat(0.1, function() say("\\27]52;c;aGVsbG8=\\7\\27[2J") end)\nat(0.2, function() error("\\27[2Jgone") end)\n' > say.lua
 expect 3 '\\x1b]52;c;aGVsbG8=\\x07\\x1b\[2J' -- "$bin" run say.lua --until 1 --out say
