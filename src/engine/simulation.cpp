@@ -119,6 +119,16 @@ Simulation::Simulation(const Params& params, const Particles& initial)
                                   " exceeds water_capacity x its dry mass");
   }
   initialise();
+  // Two particles on (or all but on) the same spot give a pair force of 0/0 or past a double:
+  // the grid never has them, a frame from another tool can (found by fuzzing --from).
+  for (int i = 0; i < n; ++i)
+    if (particles_.status[i] != ParticleStatus::kLeft &&
+        !(std::isfinite(particles_.fx[i]) && std::isfinite(particles_.fy[i]))) {
+      std::ostringstream m;
+      m << "initial particle " << i << " at (" << particles_.x[i] << ", " << particles_.y[i]
+        << "): its force is not finite; another particle lies on (or all but on) the same spot";
+      throw NumericalError(m.str());
+    }
 }
 
 void Simulation::initialise() {

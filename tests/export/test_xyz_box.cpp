@@ -152,3 +152,21 @@ TEST_CASE("a Properties count that would wrap the field index is refused", "[exp
   CHECK_THROWS_WITH(read("1\nProperties=species:S:1:pos:R:3:pos:R:2\nP 1 1 0 1 1\n"),
                     Contains("'pos' is named twice"));
 }
+
+TEST_CASE("a start frame with two particles on one spot is a numerical failure, not a NaN run",
+          "[export][xyz]") {
+  // Found by fuzzing (fuzz/corpus/xyz/finding-coincident-particles.xyz): their pair force was
+  // 0/0 and the first step put a NaN position into the linked cells.
+  const engine::Params p = eight_by_six();
+  const auto pair = [](const char* second) {
+    return read(std::string("2\nProperties=species:S:1:pos:R:2:moving:I:1\nP 1.5 0.5 1\nP ") +
+                second + " 1\n");
+  };
+  const auto same = pair("1.5 0.5");
+  CHECK_THROWS_AS(engine::Simulation(p, same.particles), engine::NumericalError);
+  CHECK_THROWS_WITH(engine::Simulation(p, same.particles),
+                    Contains("initial particle 0 at (1.5, 0.5): its force is not finite"));
+  // 1e-13 apart the force is finite (about 1e169): the first step is the failure.
+  engine::Simulation near(p, pair("1.5 0.5000000000001").particles);
+  CHECK_THROWS_AS(near.step(), engine::NumericalError);
+}
