@@ -26,7 +26,8 @@ constexpr std::array<std::string_view, 6> kFiles = {"run.json",      "timeseries
 // One folder per process, emptied of the known files before each input.
 const fs::path& folder() {
   static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("rainslide-fuzz-run-folder." + std::to_string(getpid()));
+    fs::path d =
+        fs::temp_directory_path() / ("rainslide-fuzz-run-folder." + std::to_string(getpid()));
     fs::create_directories(d);
     return d;
   }();

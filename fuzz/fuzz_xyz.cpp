@@ -23,15 +23,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // What --from may answer: a parse error (exit 2), a value past a double (exit 4). Anything
   // else escaping (bad_alloc, out_of_range, a crash) is a finding.
   try {
-    const exporter::XyzFrame frame = exporter::read_last_xyz_frame(in, "fuzz.xyz", params.mass, &warnings);
+    const exporter::XyzFrame frame =
+        exporter::read_last_xyz_frame(in, "fuzz.xyz", params.mass, &warnings);
     // A small slope of the frame's own box, so that the start from it is fuzzed too.
     if (const auto& l = frame.box.lattice; l && (*l)[0] <= 64 && (*l)[1] <= 64) {
       params.slope_length = (*l)[0];
       params.slope_width = (*l)[1];
     }
     if (const auto& p = frame.box.periodic) {
-      params.downslope = (*p)[0] ? engine::DownslopeBoundary::kPeriodic : engine::DownslopeBoundary::kOpenBelow;
-      params.lateral = (*p)[1] ? engine::LateralBoundary::kPeriodic : engine::LateralBoundary::kOpen;
+      params.downslope =
+          (*p)[0] ? engine::DownslopeBoundary::kPeriodic : engine::DownslopeBoundary::kOpenBelow;
+      params.lateral =
+          (*p)[1] ? engine::LateralBoundary::kPeriodic : engine::LateralBoundary::kOpen;
     }
     exporter::check_frame_box(frame, params, "fuzz.xyz");
     if (frame.particles.size() > 64) return 0;  // the reader is the target, not the engine

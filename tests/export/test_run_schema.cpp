@@ -1,7 +1,7 @@
 // One schema for the run folder: what RunWriter writes, read_run_folder reads back field by
 // field (torn last lines included); the fixture's headers are the writer's; versions.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -170,15 +170,16 @@ TEST_CASE("a folder without a schema is version 1 and reads; a newer one is refu
 
   spec.schema = exporter::schema::kRunFolderVersion;
   test::write_run_folder(dir / "this", spec);
-  CHECK(exporter::read_run_folder(dir / "this").info->schema == exporter::schema::kRunFolderVersion);
+  CHECK(exporter::read_run_folder(dir / "this").info->schema ==
+        exporter::schema::kRunFolderVersion);
 
   spec.schema = exporter::schema::kRunFolderVersion + 1;
   test::write_run_folder(dir / "newer", spec);
   const std::string newer = std::to_string(spec.schema);
-  CHECK_THROWS_WITH(exporter::read_run_folder(dir / "newer"),
-                    Contains("run.json: run folder schema " + newer) &&
-                        Contains("reads schemas 1 to " +
-                                 std::to_string(exporter::schema::kRunFolderVersion)));
+  CHECK_THROWS_WITH(
+      exporter::read_run_folder(dir / "newer"),
+      Contains("run.json: run folder schema " + newer) &&
+          Contains("reads schemas 1 to " + std::to_string(exporter::schema::kRunFolderVersion)));
 
   test::write_text(dir / "this" / "run.json", "{\"schema\": \"two\"}\n");
   CHECK_THROWS_WITH(exporter::read_run_folder(dir / "this"),

@@ -107,9 +107,9 @@ TEST_CASE("a start frame (--from) of another slope is refused, naming both and t
   test::write_text(dir / "wraps.xyz",
                    "1\nLattice=\"8 0 0 0 6 0 0 0 1\" pbc=\"F T F\" "
                    "Properties=species:S:1:pos:R:3\nP 1 1 1\n");
-  CHECK_THROWS_WITH(exporter::read_start_frame(dir / "wraps.xyz", p),
-                    Contains("wraps.xyz:2: the frame's pbc=\"F T ...\"") &&
-                        Contains("--set lateral=periodic"));
+  CHECK_THROWS_WITH(
+      exporter::read_start_frame(dir / "wraps.xyz", p),
+      Contains("wraps.xyz:2: the frame's pbc=\"F T ...\"") && Contains("--set lateral=periodic"));
   engine::Params periodic = p;
   periodic.lateral = engine::LateralBoundary::kPeriodic;
   CHECK(exporter::read_start_frame(dir / "wraps.xyz", periodic).size() == 1);
