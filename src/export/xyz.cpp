@@ -372,10 +372,17 @@ void check_frame_box(const XyzFrame& frame, const engine::Params& params, const 
   if (const auto& l = frame.box.lattice;
       l && (!same((*l)[0], params.slope_length) || !same((*l)[1], params.slope_width))) {
     std::ostringstream m;
-    m << where << "the frame's Lattice is a slope of " << (*l)[0] << " x " << (*l)[1]
-      << ", the run's is slope_length = " << params.slope_length
-      << ", slope_width = " << params.slope_width << ": run with --set slope_length=" << (*l)[0]
-      << " --set slope_width=" << (*l)[1] << " (or the scenario the frame came from)";
+    // Shortest round-trip numbers: two lengths that differ show as different.
+    const auto text = [](double v) {
+      std::ostringstream t;
+      put_number(t, v);
+      return t.str();
+    };
+    m << where << "the frame's Lattice is a slope of " << text((*l)[0]) << " x " << text((*l)[1])
+      << ", the run's is slope_length = " << text(params.slope_length)
+      << ", slope_width = " << text(params.slope_width)
+      << ": run with --set slope_length=" << text((*l)[0])
+      << " --set slope_width=" << text((*l)[1]) << " (or the scenario the frame came from)";
     throw std::invalid_argument(m.str());
   }
   if (const auto& p = frame.box.periodic) {
