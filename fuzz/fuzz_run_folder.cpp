@@ -23,15 +23,22 @@ constexpr std::array<std::string_view, 6> kFiles = {"run.json",      "timeseries
                                                     "events.csv",    "triggers.csv",
                                                     "particles.csv", "trigger_vs_slope.csv"};
 
-// One folder per process, emptied of the known files before each input.
+// One folder per process, emptied of the known files before each input, removed at exit.
+struct ScratchFolder {
+  fs::path path =
+      fs::temp_directory_path() / ("rainslide-fuzz-run-folder." + std::to_string(getpid()));
+  ScratchFolder() { fs::create_directories(path); }
+  ~ScratchFolder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+};
+
 const fs::path& folder() {
-  static const fs::path dir = [] {
-    fs::path d =
-        fs::temp_directory_path() / ("rainslide-fuzz-run-folder." + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const ScratchFolder scratch;
+  return scratch.path;
 }
 
 }  // namespace
