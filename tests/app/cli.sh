@@ -93,6 +93,11 @@ expect 2 "ase.xyz:2: the frame's Lattice is a slope of 10 x 5.*--set slope_lengt
 printf '1\nLattice="100 0 0 0 50 0 0 0 0" Properties=species:S:1:pos:R:3 pbc="T F F"\nH 0.5 0.5 0\n' > wrap.xyz
 expect 2 "wrap.xyz:2: the frame's pbc=\"T F ...\"" -- "$bin" run sim1 --until 1 --out n --from wrap.xyz
 [ ! -e n ] || { echo "FAIL: a refused --from wrote a folder"; failures=$((failures + 1)); }
+# Run-folder schema: a folder without "schema" (version 1) still plots; a newer one is refused.
+cp -r ov ov1 && sed -i '/"schema": 2,/d' ov1/run.json
+expect 0 "" -- "$bin" plot ov1
+cp -r ov ov3 && sed -i 's/"schema": 2,/"schema": 3,/' ov3/run.json
+expect 5 "ov3/run.json: run folder schema 3: this build of rainslide reads schemas 1 to 2" -- "$bin" plot ov3
 # Headless text: a scenario's controls are shown escaped and never reach the terminal raw.
 printf 'scenario { name = "s" }\nset { grid_nx = 4, grid_ny = 4 }\nat(0.1, function() say("\\27]52;c;aGVsbG8=\\7\\27[2J") end)\nat(0.2, function() error("\\27[2Jgone") end)\n' > say.lua
 expect 3 '\\x1b]52;c;aGVsbG8=\\x07\\x1b\[2J' -- "$bin" run say.lua --until 1 --out say
