@@ -34,20 +34,23 @@ auto optional_real(const CsvTable& t, std::string_view name) {
 }
 
 std::vector<TimeseriesRow> read_timeseries(const CsvTable& t) {
-  const auto c_step = t.column(schema::timeseries::step), c_rain = t.column(schema::timeseries::rain_time),
-             c_dyn = t.column(schema::timeseries::dynamics_time), c_ke = t.column(schema::timeseries::kinetic_energy),
-             c_moving = t.column(schema::timeseries::moving), c_trig = t.column(schema::timeseries::triggered),
-             c_left = t.column(schema::timeseries::left), c_on = t.column(schema::timeseries::on_slope),
-             c_speed = t.column(schema::timeseries::mean_speed_moving), c_water = t.column(schema::timeseries::total_water),
-             c_mus = t.column(schema::timeseries::mean_static_friction), c_mud = t.column(schema::timeseries::mean_dynamic_friction),
-             c_rain_i = t.column(schema::timeseries::rain_intensity), c_events = t.column(schema::timeseries::events);
+  namespace col = schema::timeseries;
+  const auto c_step = t.column(col::step), c_rain = t.column(col::rain_time),
+             c_dyn = t.column(col::dynamics_time), c_ke = t.column(col::kinetic_energy),
+             c_moving = t.column(col::moving), c_trig = t.column(col::triggered),
+             c_left = t.column(col::left), c_on = t.column(col::on_slope),
+             c_speed = t.column(col::mean_speed_moving), c_water = t.column(col::total_water),
+             c_mus = t.column(col::mean_static_friction),
+             c_mud = t.column(col::mean_dynamic_friction),
+             c_rain_i = t.column(col::rain_intensity), c_events = t.column(col::events);
   // Columns of the water model: absent from folders written before it, then NaN.
-  const auto runoff = optional_real(t, schema::timeseries::runoff), saturation = optional_real(t, schema::timeseries::mean_saturation),
-             pressure = optional_real(t, schema::timeseries::mean_pore_pressure_ratio),
-             max_pressure = optional_real(t, schema::timeseries::max_pore_pressure_ratio),
-             min_fs = optional_real(t, schema::timeseries::min_factor_of_safety),
-             mean_fs = optional_real(t, schema::timeseries::mean_factor_of_safety),
-             below_one = optional_real(t, schema::timeseries::below_one);
+  const auto runoff = optional_real(t, col::runoff),
+             saturation = optional_real(t, col::mean_saturation),
+             pressure = optional_real(t, col::mean_pore_pressure_ratio),
+             max_pressure = optional_real(t, col::max_pore_pressure_ratio),
+             min_fs = optional_real(t, col::min_factor_of_safety),
+             mean_fs = optional_real(t, col::mean_factor_of_safety),
+             below_one = optional_real(t, col::below_one);
   std::vector<TimeseriesRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& o = rows[r];
@@ -78,12 +81,15 @@ std::vector<TimeseriesRow> read_timeseries(const CsvTable& t) {
 }
 
 std::vector<engine::EventRecord> read_events(const CsvTable& t) {
-  const auto c_id = t.column(schema::events::id), c_trig = t.column(schema::events::trigger_time),
-             c_start = t.column(schema::events::start_dynamics_time), c_end = t.column(schema::events::end_dynamics_time),
-             c_dur = t.column(schema::events::duration), c_part = t.column(schema::events::particles),
-             c_left = t.column(schema::events::left), c_peak = t.column(schema::events::peak_kinetic_energy),
-             c_int = t.column(schema::events::kinetic_energy_integral), c_first = t.column(schema::events::first_particle),
-             c_fx = t.column(schema::events::first_x), c_fy = t.column(schema::events::first_y);
+  namespace col = schema::events;
+  const auto c_id = t.column(col::id), c_trig = t.column(col::trigger_time),
+             c_start = t.column(col::start_dynamics_time),
+             c_end = t.column(col::end_dynamics_time), c_dur = t.column(col::duration),
+             c_part = t.column(col::particles), c_left = t.column(col::left),
+             c_peak = t.column(col::peak_kinetic_energy),
+             c_int = t.column(col::kinetic_energy_integral),
+             c_first = t.column(col::first_particle), c_fx = t.column(col::first_x),
+             c_fy = t.column(col::first_y);
   std::vector<engine::EventRecord> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& e = rows[r];
@@ -104,9 +110,10 @@ std::vector<engine::EventRecord> read_events(const CsvTable& t) {
 }
 
 std::vector<engine::TriggerRecord> read_triggers(const CsvTable& t) {
-  const auto c_rain = t.column(schema::triggers::rain_time), c_dyn = t.column(schema::triggers::dynamics_time),
-             c_part = t.column(schema::triggers::particle), c_event = t.column(schema::triggers::event), c_x = t.column(schema::triggers::x),
-             c_y = t.column(schema::triggers::y);
+  namespace col = schema::triggers;
+  const auto c_rain = t.column(col::rain_time), c_dyn = t.column(col::dynamics_time),
+             c_part = t.column(col::particle), c_event = t.column(col::event),
+             c_x = t.column(col::x), c_y = t.column(col::y);
   std::vector<engine::TriggerRecord> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& g = rows[r];
@@ -121,13 +128,14 @@ std::vector<engine::TriggerRecord> read_triggers(const CsvTable& t) {
 }
 
 std::vector<ParticleRow> read_particles(const CsvTable& t) {
-  const auto c_id = t.column(schema::particles::id), c_x0 = t.column(schema::particles::x0), c_y0 = t.column(schema::particles::y0),
-             c_x = t.column(schema::particles::x), c_y = t.column(schema::particles::y), c_vx = t.column(schema::particles::vx),
-             c_vy = t.column(schema::particles::vy), c_mass = t.column(schema::particles::mass), c_water = t.column(schema::particles::water),
-             c_status = t.column(schema::particles::status);
+  namespace col = schema::particles;
+  const auto c_id = t.column(col::id), c_x0 = t.column(col::x0), c_y0 = t.column(col::y0),
+             c_x = t.column(col::x), c_y = t.column(col::y), c_vx = t.column(col::vx),
+             c_vy = t.column(col::vy), c_mass = t.column(col::mass),
+             c_water = t.column(col::water), c_status = t.column(col::status);
   // The water model's columns: absent from folders written before it, then NaN.
-  const auto saturation = optional_real(t, schema::particles::saturation),
-             pressure = optional_real(t, schema::particles::pore_pressure_ratio);
+  const auto saturation = optional_real(t, col::saturation),
+             pressure = optional_real(t, col::pore_pressure_ratio);
   std::vector<ParticleRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     auto& p = rows[r];
@@ -152,8 +160,9 @@ std::vector<ParticleRow> read_particles(const CsvTable& t) {
 }
 
 std::vector<TriggerVsSlopeRow> read_trigger_vs_slope(const CsvTable& t) {
-  const auto c_slope = t.column(schema::trigger_vs_slope::slope_angle), c_time = t.column(schema::trigger_vs_slope::trigger_time),
-             c_pred = t.column(schema::trigger_vs_slope::predicted);
+  namespace col = schema::trigger_vs_slope;
+  const auto c_slope = t.column(col::slope_angle), c_time = t.column(col::trigger_time),
+             c_pred = t.column(col::predicted);
   std::vector<TriggerVsSlopeRow> rows(t.rows());
   for (std::size_t r = 0; r < t.rows(); ++r) {
     rows[r].slope_angle = t.real(r, c_slope);
@@ -180,7 +189,8 @@ RunInfo read_run_json(const fs::path& file) {
   if (j.contains("schema")) {
     const auto& v = j.at("schema");
     if (!v.is_number_integer() || v.get<std::int64_t>() < 1)
-      throw std::runtime_error(file.string() + ": field 'schema': expected a version number >= 1, not " +
+      throw std::runtime_error(file.string() +
+                               ": field 'schema': expected a version number >= 1, not " +
                                v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
     const auto version = v.get<std::int64_t>();
     if (version > schema::kRunFolderVersion)

@@ -92,9 +92,9 @@ const char* status_name(engine::ParticleStatus s) {
 }
 
 void put_event(std::ostream& out, const engine::EventRecord& e) {
-  put_record(out, schema::events::kColumns, e.id, e.trigger_time, e.start_dynamics_time, e.end_dynamics_time, e.duration,
-          e.particles, e.left, e.peak_kinetic_energy, e.kinetic_energy_integral, e.first_particle,
-          e.first_x, e.first_y);
+  put_record(out, schema::events::kColumns, e.id, e.trigger_time, e.start_dynamics_time,
+             e.end_dynamics_time, e.duration, e.particles, e.left, e.peak_kinetic_energy,
+             e.kinetic_energy_integral, e.first_particle, e.first_x, e.first_y);
 }
 
 }  // namespace
@@ -141,17 +141,18 @@ void RunWriter::write_step(const engine::Simulation& sim) {
   if (active || o.step == 0 || ++quiet_since_row_ >= info_.quiet_stride) {
     quiet_since_row_ = 0;
     const auto& slope = sim.slope_state();
-    put_record(timeseries_, schema::timeseries::kColumns, o.step, o.rain_time, o.dynamics_time, o.kinetic_energy, o.moving,
-            o.triggered, o.left, o.on_slope, o.mean_speed_moving, o.total_water,
-            slope.mean_static_friction, slope.mean_dynamic_friction, o.rain_intensity, o.events,
-            o.runoff, slope.mean_saturation, slope.mean_pore_pressure_ratio,
-            slope.max_pore_pressure_ratio, slope.min_factor_of_safety,
-            slope.mean_factor_of_safety, slope.below_one);
+    put_record(timeseries_, schema::timeseries::kColumns, o.step, o.rain_time, o.dynamics_time,
+               o.kinetic_energy, o.moving, o.triggered, o.left, o.on_slope, o.mean_speed_moving,
+               o.total_water, slope.mean_static_friction, slope.mean_dynamic_friction,
+               o.rain_intensity, o.events, o.runoff, slope.mean_saturation,
+               slope.mean_pore_pressure_ratio, slope.max_pore_pressure_ratio,
+               slope.min_factor_of_safety, slope.mean_factor_of_safety, slope.below_one);
   }
   const auto& triggers = sim.triggers();
   for (; triggers_written_ < triggers.size(); ++triggers_written_) {
     const auto& t = triggers[triggers_written_];
-    put_record(triggers_, schema::triggers::kColumns, t.rain_time, t.dynamics_time, t.particle, t.event, t.x, t.y);
+    put_record(triggers_, schema::triggers::kColumns, t.rain_time, t.dynamics_time, t.particle,
+               t.event, t.x, t.y);
   }
   const auto& events = sim.events();
   for (; events_written_ < events.size() && !events[events_written_].ongoing(); ++events_written_)
@@ -216,8 +217,9 @@ void RunWriter::snapshot(const engine::Simulation& sim, const std::string& statu
     particles << schema::header(schema::particles::kColumns);
     const auto& p = sim.particles();
     for (int i = 0; i < p.size(); ++i)
-      put_record(particles, schema::particles::kColumns, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i], p.vy[i], p.dry_mass[i],
-              p.water[i], status_name(p.status[i]), sim.saturation_at(i), p.pore_pressure_ratio[i]);
+      put_record(particles, schema::particles::kColumns, i, x0_[i], y0_[i], p.x[i], p.y[i], p.vx[i],
+                 p.vy[i], p.dry_mass[i], p.water[i], status_name(p.status[i]), sim.saturation_at(i),
+                 p.pore_pressure_ratio[i]);
     write_whole(dir_ / "particles.csv", particles.str());
   } catch (const OutputError& error) {
     failure = error.what();

@@ -251,7 +251,8 @@ XyzFrame read_last_xyz_frame(std::istream& in, const std::string& name, double d
     try {
       std::size_t used = 0;
       count = std::stol(line, &used);
-      if (line.find_first_not_of(" \t\r", used) != std::string::npos) throw std::invalid_argument("");
+      if (line.find_first_not_of(" \t\r", used) != std::string::npos)
+        throw std::invalid_argument("");
     } catch (const std::exception&) {
       fail("expected the particle count of a frame, not '" + line.substr(0, 40) + "'");
     }
@@ -381,8 +382,8 @@ void check_frame_box(const XyzFrame& frame, const engine::Params& params, const 
     m << where << "the frame's Lattice is a slope of " << text((*l)[0]) << " x " << text((*l)[1])
       << ", the run's is slope_length = " << text(params.slope_length)
       << ", slope_width = " << text(params.slope_width)
-      << ": run with --set slope_length=" << text((*l)[0])
-      << " --set slope_width=" << text((*l)[1]) << " (or the scenario the frame came from)";
+      << ": run with --set slope_length=" << text((*l)[0]) << " --set slope_width=" << text((*l)[1])
+      << " (or the scenario the frame came from)";
     throw std::invalid_argument(m.str());
   }
   if (const auto& p = frame.box.periodic) {
@@ -392,9 +393,9 @@ void check_frame_box(const XyzFrame& frame, const engine::Params& params, const 
       throw std::invalid_argument(
           where + "the frame's pbc=\"" + flag((*p)[0]) + " " + flag((*p)[1]) +
           " ...\" (x downslope, y lateral) is not the run's boundaries (downslope " +
-          (downslope ? "periodic" : "open") + ", lateral " + (lateral ? "periodic" : "not periodic") +
-          "): run with --set downslope=" + ((*p)[0] ? "periodic" : "open") +
-          " --set lateral=" + ((*p)[1] ? "periodic" : "open") +
+          (downslope ? "periodic" : "open") + ", lateral " +
+          (lateral ? "periodic" : "not periodic") + "): run with --set downslope=" +
+          ((*p)[0] ? "periodic" : "open") + " --set lateral=" + ((*p)[1] ? "periodic" : "open") +
           " (or the scenario the frame came from)");
   }
 }
