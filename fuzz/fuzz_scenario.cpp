@@ -31,6 +31,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     params.cutoff = 1;
     params.surface_cell = 1;
     params.toe = -1;
+    // A step that cannot be integrated fails after this many sub-steps, not 100 000: the
+    // failure is what is fuzzed, its slowness would read as a hang.
+    params.max_substeps = 1000;
     engine::Simulation sim(params);
     scenario->attach(sim);
     for (int k = 0; k < 20; ++k) {

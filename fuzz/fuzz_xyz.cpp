@@ -19,6 +19,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   params.slope_length = 8;
   params.slope_width = 8;
   params.toe = -1;
+  // A step that cannot be integrated fails after this many sub-steps, not 100 000: the
+  // failure is what is fuzzed, its slowness would read as a hang.
+  params.max_substeps = 1000;
   std::vector<std::string> warnings;
   // What --from may answer: a parse error (exit 2), a value past a double (exit 4). Anything
   // else escaping (bad_alloc, out_of_range, a crash) is a finding.
