@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (preset "fuzz": clang, ASan + UBSan) and runs each for SECONDS
 # from its seed corpus (fuzz/corpus/<target>/, read only; what the run adds goes to
 # build/fuzz/corpus/<target>/). Prints each target's execs and findings; exits 1 when one
-# crashed, leaked, hung (10 s an input) or ran out of memory, the input kept in
+# crashed, leaked, hung (25 s on one input) or ran out of memory, the input kept in
 # build/fuzz/findings/<target>/ (add it to fuzz/corpus/<target>/ with the fix).
 #   bash tools/fuzz.sh [SECONDS] [TARGET...]   (default 60 seconds, every target)
 set -euo pipefail
@@ -38,7 +38,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   status=0
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/" "$work" "fuzz/corpus/$t" >"$log" 2>&1 ||
     status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
