@@ -62,6 +62,10 @@ std::uint64_t parse_seed(const std::string& text) {
 void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string>& sets,
                      std::string& seed_text) {
   RunOptions& run = request.run;
+  app.add_option("--resume", request.resume_file,
+                 "resume the run a snapshot file saved (--save-at, W in the view): replayed to "
+                 "its step and checked, then on; the file holds the scenario and its options")
+      ->check(not_empty() & CLI::ExistingFile);
   app.add_option("scenario", run.scenario,
                  "preset (default, sim1, sim1b, sim2, sim3) or a scenario file (.lua)")
       ->capture_default_str();
@@ -97,9 +101,34 @@ void split_sets(const std::vector<std::string>& sets, RunOptions& run) {
   }
 }
 
+void parse_save_at(const std::vector<std::string>& args, CliRequest& request) {
+  char* end = nullptr;
+  const double t = std::strtod(args[0].c_str(), &end);
+  if (args[0].empty() || *end != '\0' || !(t >= 0) || !std::isfinite(t))
+    throw std::invalid_argument("--save-at " + args[0] + " " + args[1] +
+                                ": T must be a finite time >= 0 on the rain clock");
+  if (args[1].empty()) throw std::invalid_argument("--save-at: FILE must not be empty");
+  request.save_at = t;
+  request.save_file = args[1];
+}
+
+// A resumed run is the saved one: what would change its recipe is refused, not ignored.
+void check_resume(const CLI::App& app, const CliRequest& request) {
+  if (request.resume_file.empty()) return;
+  for (const char* option : {"scenario", "--seed", "--set", "--reading", "--from"})
+    if (app.count(option) > 0)
+      throw std::invalid_argument(std::string("--resume takes the scenario and its options from ") +
+                                  request.resume_file.string() + ": leave out " + option +
+                                  " (--out, --until and --frames may be given)");
+}
+
 }  // namespace
 
 std::string version_string() { return RAINSLIDE_VERSION; }
+
+std::filesystem::path default_out_dir(const std::string& scenario) {
+  return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
+}
 
 std::filesystem::path find_lua_dir() {
   if (const char* env = std::getenv("RAINSLIDE_LUA_DIR"); env && *env) return env;
@@ -127,6 +156,12 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   add_run_options(*run, run_request, run_sets, run_seed);
   run->add_flag("--plots", run_request.plots, "write plots into OUT/plots at the end");
   run->add_flag("--quiet,-q", run_request.quiet, "no progress bar and no summary");
+  std::vector<std::string> save_at;
+  run->add_option("--save-at", save_at,
+                  "write a snapshot file when the rain clock reaches T (the run goes on); "
+                  "--resume FILE continues from there")
+      ->expected(2)
+      ->type_name("T FILE");
 
   CLI::App* plot = app.add_subcommand("plot", "re-plot run folders (several: comparison plots)");
   plot->add_option("dirs", request.plot_dirs, "run folders")->required()->check(CLI::ExistingDirectory);
@@ -160,6 +195,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       run_request.mode = Mode::kRun;
       if (run->count("--seed") > 0) run_request.run.seed = parse_seed(run_seed);
       split_sets(run_sets, run_request.run);
+      if (!save_at.empty()) parse_save_at(save_at, run_request);
+      check_resume(*run, run_request);
       request = run_request;
     } else if (plot->parsed()) {
       request.mode = Mode::kPlot;
@@ -169,6 +206,7 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       request.mode = Mode::kLive;
       if (app.count("--seed") > 0) request.run.seed = parse_seed(live_seed);
       split_sets(live_sets, request.run);
+      check_resume(app, request);
     }
   } catch (const std::invalid_argument& error) {
     std::cerr << "rainslide: " << error.what() << '\n';

@@ -25,6 +25,9 @@ struct CliRequest {
   RunOptions run;
   bool plots = false;                          // run: write plots at the end
   bool quiet = false;                          // run: no progress bar, no summary
+  double save_at = -1;                         // run: [time] write save_file when the rain
+  std::filesystem::path save_file;             //   clock reaches this (< 0: never)
+  std::filesystem::path resume_file;           // resume the run a snapshot file saved
   std::vector<std::filesystem::path> plot_dirs;  // plot: run folders (several: comparison)
   std::vector<std::string> plot_labels;
   std::filesystem::path plot_out;              // plot: where (default DIR/plots or FIRST/comparison)
@@ -41,5 +44,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
 std::filesystem::path find_lua_dir();
 
 std::string version_string();
+
+// Where a run writes without --out: runs/<the scenario's stem>.
+std::filesystem::path default_out_dir(const std::string& scenario);
 
 }  // namespace rainslide::app

@@ -1,6 +1,7 @@
 // Headless runs: signal-safe stop flag, progress on stderr only when it is a terminal.
 #include "app/headless.hpp"
 
+#include "app/snapshot_file.hpp"
 #include "app/terminal_text.hpp"
 
 #include <unistd.h>
@@ -78,8 +79,24 @@ void print_summary(const Runner& runner, std::ostream& out) {
         << "triggers.csv, particles.csv, run.json)\n";
 }
 
-int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err) {
+int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
+                 const SaveAt& save) {
   const StopSignals signals;
+  bool save_due = save.time >= 0, save_failed = false;
+  auto save_if_due = [&] {  // after the step that reaches T (a resume may start past it)
+    if (!save_due || runner.simulation().observables().rain_time < save.time - 1e-9) return;
+    save_due = false;
+    try {
+      save_snapshot_file(save.file, runner);
+      out << "[t = " << runner.simulation().observables().rain_time << "] saved "
+          << escape_controls(save.file.string()) << " (rainslide run --resume "
+          << escape_controls(save.file.string()) << " continues from here)\n";
+    } catch (const std::exception& error) {
+      save_failed = true;
+      err << "rainslide: --save-at: " << escape_controls(error.what()) << '\n';
+    }
+  };
+  save_if_due();
   const bool progress = !quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
@@ -97,6 +114,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
     }
   };
   while (runner.step()) {
+    save_if_due();
     if (g_stop_signal) {
       runner.finish(RunStatus::kInterrupted);
       break;
@@ -110,6 +128,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
       }
     }
   }
+  save_if_due();  // the last step (T at the horizon)
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
   print_log();
   if (runner.status() == RunStatus::kInterrupted && runner.output_error().empty())
@@ -118,7 +137,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   if (plots && !runner.options().out_dir.empty())
     out << escape_controls(runner.export_now()) << '\n';
   if (!quiet) print_summary(runner, out);
-  if (!runner.output_error().empty()) return kExitOutput;  // the reason is in the log above
+  if (!runner.output_error().empty() || save_failed) return kExitOutput;  // the reason is above
   return exit_code_for(runner.status());
 }
 

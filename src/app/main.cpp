@@ -10,6 +10,7 @@
 #include "app/terminal_text.hpp"
 #include "app/runner.hpp"
 #include "app/snapshot.hpp"
+#include "app/snapshot_file.hpp"
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
 #include "export/plots.hpp"
@@ -25,14 +26,20 @@ namespace {
 // The non-interactive bare command runs this far, so it stays quick.
 constexpr double kSummaryHorizon = 1500;  // past the first avalanches of Sim 1 (t ~ 1060)
 
-std::filesystem::path default_out_dir(const std::string& scenario) {
-  return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
-}
-
-// Builds a runner, turning each kind of failure into its message and exit status.
-std::unique_ptr<app::Runner> make_runner(const app::RunOptions& options, int& exit_code) {
+// Builds a runner (a fresh one, or one resumed from a snapshot file), turning each kind of
+// failure into its message and exit status.
+std::unique_ptr<app::Runner> make_runner(const app::CliRequest& request, int& exit_code) {
   try {
-    return std::make_unique<app::Runner>(options);
+    if (request.resume_file.empty()) return std::make_unique<app::Runner>(request.run);
+    const bool progress = !request.quiet && isatty(STDERR_FILENO);
+    auto runner = app::resume(request.resume_file, request.run, [&](std::int64_t done, std::int64_t total) {
+      if (progress) std::cerr << "\rresuming: replaying step " << done << " of " << total << std::flush;
+    });
+    if (progress) std::cerr << '\n';
+    return runner;
+  } catch (const app::SnapshotFileError& error) {  // before ScriptError: both are runtime_errors
+    std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
+    exit_code = app::kExitUsage;
   } catch (const rainslide::script::ScriptError& error) {
     // The script's own words reach the terminal escaped (a scenario may print anything).
     std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
@@ -104,23 +111,24 @@ int main(int argc, char** argv) {
   if (!app::parse_command_line(argc, argv, request, exit_code)) return exit_code;
   request.run.lua_dir = app::find_lua_dir();
   request.run.version = app::version_string();
-  if (request.run.out_dir.empty() && request.mode != app::Mode::kPlot)
-    request.run.out_dir = default_out_dir(request.run.scenario);
+  if (request.run.out_dir.empty() && request.mode != app::Mode::kPlot && request.resume_file.empty())
+    request.run.out_dir = app::default_out_dir(request.run.scenario);  // a resume: the file's
 
   switch (request.mode) {
     case app::Mode::kParams: return print_params();
     case app::Mode::kPlot: return plot_folders(request);
     case app::Mode::kRun: {
-      auto runner = make_runner(request.run, exit_code);
+      auto runner = make_runner(request, exit_code);
       if (!runner) return exit_code;
-      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr);
+      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr,
+                               {request.save_at, request.save_file});
     }
     case app::Mode::kLive: break;
   }
   if (!isatty(STDOUT_FILENO) || !isatty(STDIN_FILENO)) {
     // Not a terminal (a pipe, CI): do useful work headless and say how to get the view.
     if (request.run.until <= 0) request.run.until = kSummaryHorizon;
-    auto runner = make_runner(request.run, exit_code);
+    auto runner = make_runner(request, exit_code);
     if (!runner) return exit_code;
     const int status = app::run_headless(*runner, true, false, std::cout, std::cerr);
     std::cout << "(stdout is not a terminal, so this ran headless to t = " << runner->until()
@@ -128,13 +136,14 @@ int main(int argc, char** argv) {
     return status;
   }
   request.run.script_errors_pause = true;  // in class, a script error pauses the lesson
-  auto runner = make_runner(request.run, exit_code);
+  auto runner = make_runner(request, exit_code);
   if (!runner) return exit_code;
   app::LiveOptions live;
   if (request.run.scenario.size() > 4 &&
       request.run.scenario.compare(request.run.scenario.size() - 4, 4, ".lua") == 0)
     live.scenario_file = request.run.scenario;
-  const app::RunOptions options = request.run;
+  // A resumed run reloads as the session it replayed (from its start, into a folder of its own).
+  const app::RunOptions options = request.resume_file.empty() ? request.run : runner->options();
   // A reload is a new run: it writes a folder of its own next to the first (DIR.2, DIR.3 ...,
   // as a rewind does), so no run's files overwrite another's.
   live.make_runner = [options] {

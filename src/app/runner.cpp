@@ -1,6 +1,8 @@
 // The runner loop shared by the live view and the headless mode.
 #include "app/runner.hpp"
 
+#include "app/session.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -72,7 +74,9 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
   script_options.reading = options.reading;
   script_options.disable_failing_callbacks = options.script_errors_pause;
   std::unique_ptr<script::Scenario> scenario =
-      is_script_path(options.scenario)
+      options.scenario_source
+          ? script::Scenario::load_string(*options.scenario_source, options.scenario, script_options)
+      : is_script_path(options.scenario)
           ? script::Scenario::load(options.scenario, script_options)
           : script::Scenario::load_string(preset_script(options.scenario),
                                           "(preset " + options.scenario + ")", script_options);
@@ -87,15 +91,22 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
 
 void Runner::check(const RunOptions& options) {
   engine::Params params;
-  load_scenario(options, params);
+  load_scenario(open_session(options), params);
 }
 
 Runner::Runner(RunOptions options) : Runner(std::move(options), false) {}
 
 Runner::Runner(RunOptions options, bool replaying)
-    : options_(std::move(options)), start_ns_(now_ns()), replaying_(replaying) {
+    : options_(open_session(std::move(options))), start_ns_(now_ns()), replaying_(replaying) {
   engine::Params params;
   scenario_ = load_scenario(options_, params);
+  scenario_text_ = options_.scenario_source;
+  if (!scenario_text_ && is_script_path(options_.scenario)) {  // as loaded: session.lua embeds it
+    std::ifstream in(options_.scenario, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    scenario_text_ = text.str();
+  }
   scenario_name_ = scenario_->name();
   reading_ = scenario_->reading();
   until_ = options_.until > 0 ? options_.until : scenario_->until();
@@ -118,6 +129,7 @@ Runner::Runner(RunOptions options, bool replaying)
   } catch (const script::ScriptError& error) {
     script_error(error);
   }
+  if (!replaying_) write_session();
 }
 
 Runner::~Runner() {
@@ -251,6 +263,7 @@ void Runner::handle(const script::StepRequests& requests) {
 
 bool Runner::step() {
   poll();
+  replay_due();
   if (status_ != RunStatus::kRunning) return false;
   try {
     simulation_->step();
@@ -288,7 +301,7 @@ bool Runner::step() {
 }
 
 void Runner::apply(const engine::Command& command) {
-  journal_.push_back({simulation_->observables().step, command});
+  record({simulation_->observables().step, command});
   try {
     simulation_->apply(command);
   } catch (const std::invalid_argument& error) {
@@ -302,13 +315,36 @@ void Runner::replay(const JournalEntry& entry) {
   else apply(std::get<engine::Command>(entry.what));
 }
 
+void Runner::replay_due() {
+  const std::int64_t now = simulation_->observables().step;
+  while (status_ == RunStatus::kRunning && replayed_ < options_.journal.size() &&
+         options_.journal[replayed_].step <= now)
+    replay(options_.journal[replayed_++]);
+}
+
+void Runner::record(JournalEntry entry) {
+  if (status_ != RunStatus::kRunning) return;  // nothing follows the end to replay it into
+  journal_.push_back(std::move(entry));
+  if (!replaying_) write_session();
+}
+
+void Runner::write_session() {
+  if (!writer_ || session_failed_) return;
+  try {
+    write_file_atomically(writer_->dir() / "session.lua", session_lua(*this));
+  } catch (const std::exception& error) {
+    session_failed_ = true;
+    log(LogLine::Kind::kWarning, std::string(error.what()) + " (the run goes on without it)");
+  }
+}
+
 void Runner::take_branch_side(int ordinal) {
-  journal_.push_back({simulation_->observables().step, BranchSide{ordinal}});
+  record({simulation_->observables().step, BranchSide{ordinal}});
   scenario_->take_branch_side(ordinal);
 }
 
 void Runner::run_lua(const std::string& code) {
-  journal_.push_back({simulation_->observables().step, LuaLine{code}});
+  record({simulation_->observables().step, LuaLine{code}});
   try {
     handle(scenario_->run_line(*simulation_, code));
   } catch (const script::ScriptError& error) {
@@ -374,6 +410,7 @@ void Runner::finish(RunStatus status) {
   if (status_ != RunStatus::kRunning) return;
   status_ = status;
   if (!writer_) return;
+  write_session();
   try {
     writer_->finish(*simulation_, status_name(status), run_message(), wall_seconds());
   } catch (const std::exception& error) {
@@ -392,6 +429,7 @@ std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progr
                                         std::int64_t target_step) const {
   RunOptions options = options_;
   if (!options.out_dir.empty()) options.out_dir = next_free_folder(options.out_dir);
+  options.journal = snapshot.journal;  // replayed by step(), each entry at its step
   std::unique_ptr<Runner> fresh(new Runner(std::move(options), true));
   const std::int64_t target = std::max(target_step, snapshot.step);
   constexpr std::int64_t kChunk = 200;  // steps between progress calls
@@ -407,11 +445,8 @@ std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progr
                                  ", before step " + std::to_string(step));
     }
   };
-  for (const JournalEntry& entry : snapshot.journal) {
-    step_to(entry.step);
-    fresh->replay(entry);
-  }
   step_to(snapshot.step);
+  fresh->replay_due();
   if (snapshot.simulation) {
     const std::string difference = first_difference(fresh->simulation(), *snapshot.simulation);
     if (!difference.empty())
@@ -422,6 +457,7 @@ std::unique_ptr<Runner> Runner::restore(const RunSnapshot& snapshot, const Progr
   step_to(target);
   if (progress) progress(target, target);
   fresh->replaying_ = false;
+  fresh->write_session();
   fresh->pause_request_ = PauseRequest::kNone;
   fresh->restore_request_.reset();
   fresh->next_avalanche_request_ = false;

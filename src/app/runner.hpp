@@ -45,6 +45,11 @@ struct RunOptions {
   // live view): a script error pauses the run instead; the failing callback is disabled
   // (callbacks() lists it) and the rest of the scenario goes on when the run resumes.
   bool script_errors_pause = false;
+  // Set by a session or snapshot file (app/session.hpp): the scenario's text (scenario is then
+  // the name it ran under, for messages and require), and the journal the run replays, each
+  // entry at its step (step() applies those due first). Also how restore() replays.
+  std::optional<std::string> scenario_source;
+  Journal journal;
 };
 
 using LogLine = tui::LogEntry;  // the one log line type (tui/log.hpp)
@@ -138,6 +143,11 @@ class Runner {
                                                 const Progress& progress = {},
                                                 std::int64_t target_step = -1) const;
   [[nodiscard]] const Journal& journal() const { return journal_; }
+  // Applies the entries of options().journal due at this step (step() does so before each
+  // step; after stepping to a snapshot's step, the entries of that step are due too).
+  void replay_due();
+  // The scenario's text as this run loaded it (session.lua embeds it); none for a preset.
+  [[nodiscard]] const std::optional<std::string>& scenario_text() const { return scenario_text_; }
   // Named snapshots ('b' in the view, snapshot(name) in Lua); a name taken again is replaced.
   void bookmark(std::string name);
   [[nodiscard]] const std::vector<RunSnapshot>& bookmarks() const { return bookmarks_; }
@@ -161,6 +171,8 @@ class Runner {
   void log_script_error(const script::ScriptError& error);
   [[nodiscard]] std::string run_message() const;
   void note_events();
+  void record(JournalEntry entry);  // into the journal, and DIR/session.lua
+  void write_session();             // DIR/session.lua now (a failure is a warning, once)
   double wall_seconds() const;
   RunOptions options_;
   std::string scenario_name_;
@@ -186,6 +198,9 @@ class Runner {
   };
   std::future<ExportOutcome> export_job_;  // a background export, if one is running
   Journal journal_;                   // what was applied from outside, in order
+  std::size_t replayed_ = 0;          // entries of options_.journal applied so far
+  std::optional<std::string> scenario_text_;
+  bool session_failed_ = false;       // DIR/session.lua could not be written (said once)
   std::vector<RunSnapshot> bookmarks_;
   bool replaying_ = false;            // inside restore(): quiet, requests dropped
   bool accept_restore_ = false;

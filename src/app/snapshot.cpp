@@ -1,9 +1,11 @@
 // Comparing engine states bit for bit, and where restored runs write.
 #include "app/snapshot.hpp"
 
+#include <cstdint>
 #include <cstring>
 #include <string_view>
 #include <type_traits>
+#include <variant>
 
 #include "engine/param_table.hpp"
 
@@ -27,6 +29,7 @@ Eigen::Index first_index(const A& a, const A& b) {
 
 struct Diff {
   std::string text;
+  [[nodiscard]] bool wants_more() const { return text.empty(); }
   template <class A>
   void array(std::string_view name, const A& a, const A& b) {
     if (!text.empty()) return;
@@ -40,18 +43,10 @@ struct Diff {
   }
 };
 
-}  // namespace
-
-std::size_t RunSnapshot::bytes() const {
-  std::size_t n = sizeof(*this) + name.size() + journal.size() * sizeof(JournalEntry);
-  for (const JournalEntry& e : journal)
-    if (const auto* line = std::get_if<LuaLine>(&e.what)) n += line->code.size();
-  if (simulation) n += simulation->snapshot_bytes();
-  return n;
-}
-
-std::string first_difference(const engine::Simulation& a, const engine::Simulation& b) {
-  Diff d;
+// Every piece of state a snapshot must reproduce, as (name, a, b) pairs: first_difference()
+// compares them, state_digest() hashes them (with a == b), so the two cannot drift apart.
+template <class Visitor>
+void visit_state(Visitor& d, const engine::Simulation& a, const engine::Simulation& b) {
   const auto &p = a.particles(), &q = b.particles();
   d.array("particle x", p.x, q.x);
   d.array("particle y", p.y, q.y);
@@ -80,7 +75,7 @@ std::string first_difference(const engine::Simulation& a, const engine::Simulati
   d.value("wetting", o.wetting, u.wetting);
   d.value("closest_approach", o.closest_approach, u.closest_approach);
   d.value("events", a.events().size(), b.events().size());
-  for (std::size_t k = 0; d.text.empty() && k < a.events().size(); ++k) {
+  for (std::size_t k = 0; d.wants_more() && k < a.events().size(); ++k) {
     const auto &e = a.events()[k], &f = b.events()[k];
     const std::string at = "event " + std::to_string(e.id) + " ";
     d.value(at + "trigger_time", e.trigger_time, f.trigger_time);
@@ -90,7 +85,7 @@ std::string first_difference(const engine::Simulation& a, const engine::Simulati
     d.value(at + "kinetic_energy_integral", e.kinetic_energy_integral, f.kinetic_energy_integral);
   }
   d.value("triggers", a.triggers().size(), b.triggers().size());
-  for (std::size_t k = 0; d.text.empty() && k < a.triggers().size(); ++k) {
+  for (std::size_t k = 0; d.wants_more() && k < a.triggers().size(); ++k) {
     const auto &t = a.triggers()[k], &v = b.triggers()[k];
     d.value("trigger " + std::to_string(k) + " particle", t.particle, v.particle);
     d.value("trigger " + std::to_string(k) + " x", t.x, v.x);
@@ -98,6 +93,59 @@ std::string first_difference(const engine::Simulation& a, const engine::Simulati
   for (const engine::ParamInfo& info : engine::param_table())
     d.value("parameter " + std::string(info.name), engine::get_param(a.params(), info.name),
             engine::get_param(b.params(), info.name));
+}
+
+// FNV-1a (64 bits) over the bytes of every value, in visit_state()'s order, sizes included.
+struct Digest {
+  std::uint64_t hash = 14695981039346656037ull;
+  [[nodiscard]] static bool wants_more() { return true; }
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) hash = (hash ^ p[k]) * 1099511628211ull;
+  }
+  template <class T>
+  void scalar(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes(&v, sizeof v);
+  }
+  template <class A>
+  void array(std::string_view, const A& a, const A&) {
+    scalar(static_cast<std::int64_t>(a.size()));
+    bytes(a.data(), static_cast<std::size_t>(a.size()) * sizeof(*a.data()));
+  }
+  template <class T>
+  void value(std::string_view, const T& a, const T&) {
+    if constexpr (std::is_same_v<T, engine::ParamValue>) {
+      scalar(a.index());
+      std::visit([&](const auto& v) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) bytes(v.data(), v.size());
+        else scalar(v);
+      }, a);
+    } else {
+      scalar(a);
+    }
+  }
+};
+
+}  // namespace
+
+std::uint64_t state_digest(const engine::Simulation& sim) {
+  Digest d;
+  visit_state(d, sim, sim);
+  return d.hash;
+}
+
+std::size_t RunSnapshot::bytes() const {
+  std::size_t n = sizeof(*this) + name.size() + journal.size() * sizeof(JournalEntry);
+  for (const JournalEntry& e : journal)
+    if (const auto* line = std::get_if<LuaLine>(&e.what)) n += line->code.size();
+  if (simulation) n += simulation->snapshot_bytes();
+  return n;
+}
+
+std::string first_difference(const engine::Simulation& a, const engine::Simulation& b) {
+  Diff d;
+  visit_state(d, a, b);
   return d.text;
 }
 

@@ -43,6 +43,10 @@ struct RunSnapshot {
 // "" when a and b hold the same state bit for bit (particle arrays, surface fields, observables,
 // events, triggers, parameters); else what differs first, e.g. "particle x[17]".
 std::string first_difference(const engine::Simulation& a, const engine::Simulation& b);
+// A 64-bit FNV-1a hash over the bytes of everything first_difference() compares (the same list,
+// in one place): equal states have equal digests; a snapshot file keeps it to check a resume.
+// Native byte order and type sizes: a file resumed on another kind of machine fails the check.
+std::uint64_t state_digest(const engine::Simulation& sim);
 
 // The folder a restored run writes to: DIR.N with the first N >= 2 that does not exist (a
 // DIR that already ends in ".N" counts from its stem), so no run overwrites another.

@@ -9,6 +9,7 @@ add_library(rainslide_script
   bind_schedule.cpp
   bind_state.cpp
   bind_control.cpp
+  bind_session.cpp
   scenario.cpp)
 target_include_directories(rainslide_script PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_script PUBLIC rainslide_engine PkgConfig::LUA)

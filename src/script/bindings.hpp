@@ -10,6 +10,7 @@ void open_setup_api(lua_State* L, int base);     // scenario, set, param, rain
 void open_schedule_api(lua_State* L, int base);  // at, every, when, on_*, lesson, wait*
 void open_state_api(lua_State* L, int base);     // clock, state, particle, events, analytic
 void open_control_api(lua_State* L, int base);   // pause, stop, export, paint
+void open_session_api(lua_State* L, int base);   // session
 
 // Pushes one event as a table (see docs/lua-api.md "events()").
 void push_event(lua_State* L, const engine::EventRecord& event);

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "engine/rng.hpp"
 #include "engine/simulation.hpp"
 #include "script/scenario.hpp"
+#include "script/session.hpp"
 
 namespace rainslide::script {
 
@@ -128,6 +130,7 @@ struct Context {
   bool set_called = false;
   std::string name;
   double until = 3000;
+  std::optional<Session> session;  // session{}: the file is a recorded run (bind_session.cpp)
   engine::Rng rng;  // math.random
 
   // The run.

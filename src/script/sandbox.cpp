@@ -391,6 +391,7 @@ int l_setup(lua_State* L) {
   open_schedule_api(L, base);
   open_state_api(L, base);
   open_control_api(L, base);
+  open_session_api(L, base);
   lua_pushvalue(L, base);
   c.base_ref = luaL_ref(L, LUA_REGISTRYINDEX);
 

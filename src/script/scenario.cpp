@@ -243,6 +243,9 @@ void run_top_level(Context& c) {
   open_sandbox(c);
   Task task = make_task(TaskKind::kChunk, LUA_NOREF, Site{c.display_name(), 0});
   run_task(c, task);
+  if (c.session && (c.scenario_called || c.set_called || c.callback_count() > 0 || !c.paints.empty()))
+    throw ScriptError("session{} stands alone in its file: no scenario{}, set{} or callbacks "
+                      "(the recorded scenario is inside it)", c.display_name(), 0, "");
   try {
     engine::validate(c.params);
   } catch (const std::invalid_argument& e) {
@@ -314,6 +317,9 @@ std::vector<CallbackInfo> Scenario::callbacks() const { return list_callbacks(*c
 std::string Scenario::name() const { return context_->name; }
 double Scenario::until() const { return context_->until; }
 std::string Scenario::reading() const { return context_->reading; }
+const Session* Scenario::session() const {
+  return context_->session ? &*context_->session : nullptr;
+}
 
 void Scenario::attach(engine::Simulation& sim) {
   Context& c = *context_;

@@ -11,6 +11,7 @@
 #include "engine/params.hpp"
 #include "engine/simulation.hpp"
 #include "script/script_error.hpp"
+#include "script/session.hpp"
 
 namespace rainslide::script {
 
@@ -104,6 +105,8 @@ class Scenario {
   [[nodiscard]] double until() const;
   // The reading the parameters started from (engine::reading_names()).
   [[nodiscard]] std::string reading() const;
+  // The recorded run when the file is a session (its top level called session{}), else null.
+  [[nodiscard]] const Session* session() const;
 
   // The simulation now exists (built from params(), possibly with overrides): applies paint()
   // calls made at the top level, runs on_start callbacks and starts lessons up to their first
