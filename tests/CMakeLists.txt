@@ -27,6 +27,7 @@ rainslide_layer_tests(app rainslide_app_core)
 
 # Shell tests that drive the real binary.
 add_test(NAME "app: command line" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/cli.sh" $<TARGET_FILE:rainslide>)
+add_test(NAME "app: sessions and snapshot files" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/resume.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: live view end-to-end (tmux)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
                  "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/snapshot_file.hpp"
 #include "tui/history.hpp"
 #include "tui/layout.hpp"
 #include "tui/screen.hpp"
@@ -347,6 +348,7 @@ class LiveLoop {
       case tui::Request::kBookmark: bookmark(); break;
       case tui::Request::kListBookmarks: list_bookmarks(); break;
       case tui::Request::kNextAvalanche: start_chase(); break;
+      case tui::Request::kSaveSnapshot: save_snapshot(); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
         try {
@@ -521,6 +523,19 @@ class LiveLoop {
                                          (runner_->options().out_dir.empty()
                                               ? std::string()
                                               : ", files in " + runner_->options().out_dir.string()));
+  }
+
+  // W: the run now as a snapshot file in its folder, to go on with tomorrow.
+  void save_snapshot() {
+    const auto& dir = runner_->options().out_dir;
+    if (dir.empty()) return note(tui::LogEntry::Kind::kWarning, "save: no output folder (start with --out DIR)");
+    const auto file = dir / ("step" + std::to_string(current_step()) + ".snapshot");
+    try {
+      save_snapshot_file(file, *runner_);
+      note(tui::LogEntry::Kind::kInfo, "saved " + file.string() + " (rainslide --resume " + file.string() + " goes on from here)");
+    } catch (const std::exception& e) {
+      note(tui::LogEntry::Kind::kError, std::string("save failed, the run goes on: ") + e.what());
+    }
   }
 
   void export_now() {

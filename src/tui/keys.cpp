@@ -55,6 +55,8 @@ constexpr std::array kTable{
     KeyBinding{'B', "B", kBookmarkHelp, A::kListBookmarks},
     KeyBinding{'N', "N", "next avalanche: full speed to it, watch it at 5x, pause at its end",
                A::kNextAvalanche},
+    KeyBinding{'W', "W", "save the run to a snapshot file (rainslide --resume FILE goes on)",
+               A::kSaveSnapshot},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -57,6 +57,7 @@ enum class Action {
   kBookmark,
   kListBookmarks,
   kNextAvalanche,  // full speed to the next event, watch it, pause at its end
+  kSaveSnapshot,   // a snapshot file of the run now (--resume FILE goes on from there)
   kRedraw,
   kCommandLine,
 };

@@ -230,6 +230,7 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
     case Action::kBookmark: return {Request::kBookmark, ""};
     case Action::kListBookmarks: return {Request::kListBookmarks, ""};
     case Action::kNextAvalanche: return {Request::kNextAvalanche, ""};
+    case Action::kSaveSnapshot: return {Request::kSaveSnapshot, ""};
     case Action::kRedraw: return {Request::kRedraw, ""};
     case Action::kCommandLine: ui.command.open(); return {};
   }

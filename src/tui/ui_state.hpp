@@ -83,6 +83,7 @@ enum class Request {
   kBookmark,
   kListBookmarks,
   kNextAvalanche,  // the live loop runs to the next event, slows down, pauses at its end
+  kSaveSnapshot,   // the live loop writes a snapshot file into the run's folder
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,
