@@ -21,7 +21,8 @@ struct Node {
   lua_Integer integer = 0;
   bool boolean = false;
   std::string text;
-  std::vector<std::pair<std::string, Node>> fields;
+  std::vector<std::string> names;  // the fields: names[k] = values[k] (a vector of pairs
+  std::vector<Node> values;        // would need Node complete here)
   std::vector<Node> items;
 };
 
@@ -47,8 +48,8 @@ Node read_node(lua_State* L, int idx, const std::string& where, int depth) {
       const int key_type = lua_type(L, -2);
       if (key_type == LUA_TSTRING) {
         std::string key = lua_tostring(L, -2);
-        Node value = read_node(L, lua_gettop(L), where + "." + key, depth + 1);
-        node.fields.emplace_back(std::move(key), std::move(value));
+        node.values.push_back(read_node(L, lua_gettop(L), where + "." + key, depth + 1));
+        node.names.push_back(std::move(key));
       } else if (key_type == LUA_TNUMBER && lua_isinteger(L, -2)) {
         const lua_Integer k = lua_tointeger(L, -2);
         numbered.emplace_back(k, read_node(L, lua_gettop(L), where + "[" + std::to_string(k) + "]",
@@ -82,8 +83,8 @@ class Fields {
   }
   const Node* find(std::string_view key) {
     used_.emplace_back(key);
-    for (const auto& [k, v] : node_.fields)
-      if (k == key) return &v;
+    for (std::size_t k = 0; k < node_.names.size(); ++k)
+      if (node_.names[k] == key) return &node_.values[k];
     return nullptr;
   }
   std::string text(std::string_view key, const std::string& fallback = "") {
@@ -107,7 +108,7 @@ class Fields {
   }
   // Every field was read by the caller: any other key is a mistake.
   void done() const {
-    for (const auto& [k, v] : node_.fields)
+    for (const std::string& k : node_.names)
       if (std::find(used_.begin(), used_.end(), k) == used_.end())
         throw std::invalid_argument(where_ + ": unknown key '" + k + "'");
   }
@@ -208,11 +209,11 @@ Session read_session(const Node& table) {
   if (const Node* seed = f.find("seed")) s.seed = read_seed(*seed);
   s.reading = f.text("reading");
   if (const Node* set = f.find("set")) {
-    if (set->type != LUA_TTABLE || !set->fields.empty())
+    if (set->type != LUA_TTABLE || !set->names.empty())
       throw f.error("set", "must be a list of {key, value} pairs");
     for (std::size_t k = 0; k < set->items.size(); ++k) {
       const Node& pair = set->items[k];
-      if (pair.type != LUA_TTABLE || pair.items.size() != 2 || !pair.fields.empty() ||
+      if (pair.type != LUA_TTABLE || pair.items.size() != 2 || !pair.names.empty() ||
           pair.items[0].type != LUA_TSTRING || pair.items[1].type != LUA_TSTRING)
         throw std::invalid_argument("session{}.set[" + std::to_string(k + 1) +
                                     "] must be {\"key\", \"value\"} (as --set key=value)");
@@ -226,7 +227,7 @@ Session read_session(const Node& table) {
     s.quiet_stride = static_cast<int>(std::min<std::int64_t>(f.whole("quiet_stride", 1), 1 << 30));
   s.initial_frames = f.text("from");
   if (const Node* journal = f.find("journal")) {
-    if (journal->type != LUA_TTABLE || !journal->fields.empty())
+    if (journal->type != LUA_TTABLE || !journal->names.empty())
       throw f.error("journal", "must be a list of entries");
     for (std::size_t k = 0; k < journal->items.size(); ++k) {
       s.journal.push_back(read_entry(journal->items[k], "session{}.journal[" + std::to_string(k + 1) + "]"));
