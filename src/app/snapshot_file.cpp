@@ -172,7 +172,10 @@ std::unique_ptr<Runner> resume(const std::filesystem::path& path, RunOptions opt
   } catch (const script::ScriptError& error) {
     throw SnapshotFileError(name + ": its session does not load: " + error.what());
   }
-  if (resumed.out_dir.empty()) resumed.out_dir = default_out_dir(resumed.scenario);
+  if (resumed.out_dir.empty()) {  // never over the folder of the run that was saved
+    resumed.out_dir = default_out_dir(resumed.scenario);
+    if (std::filesystem::exists(resumed.out_dir)) resumed.out_dir = next_free_folder(resumed.out_dir);
+  }
   auto runner = std::make_unique<Runner>(std::move(resumed));
   constexpr std::int64_t kChunk = 200;  // steps between progress calls
   for (;;) {

@@ -45,7 +45,8 @@ void save_snapshot_file(const std::filesystem::path& path, const Runner& runner)
 SnapshotFile load_snapshot_file(const std::filesystem::path& path);
 
 // A run resumed from a snapshot file: built from the file's session (on top of `options`: its
-// out_dir, version, lua_dir; --until and --frames too) and stepped to the saved step, each
+// out_dir, version, lua_dir; --until and --frames too; without an out_dir, runs/<scenario>, or
+// the next free runs/<scenario>.N when that exists) and stepped to the saved step, each
 // journal entry at its step, so its folder holds the whole run; progress(done, total) as it
 // goes. Throws SnapshotFileError when the file is unusable or the replay ends early or does
 // not reproduce the saved digest; what the Runner constructor throws otherwise.

@@ -362,3 +362,46 @@ TEST_CASE("the state digest follows what first_difference compares") {
   REQUIRE(a.step());  // a step on: the particles and clocks move
   CHECK(app::state_digest(a.simulation()) != app::state_digest(b.simulation()));
 }
+
+TEST_CASE("the session{} example of docs/lua-api.md replays as its text says") {
+  std::ifstream doc(std::string(RAINSLIDE_SOURCE_DIR) + "/docs/lua-api.md");
+  std::string line, example;
+  bool inside = false, found = false;
+  while (std::getline(doc, line) && !found) {
+    if (line == "```lua") {
+      inside = true;
+      example.clear();
+    } else if (inside && line == "```") {
+      inside = false;
+      found = example.rfind("session {", 0) == 0;
+    } else if (inside) {
+      example += line + "\n";
+    }
+  }
+  REQUIRE(found);
+  const auto dir = fresh_dir("docs");
+  std::ofstream(dir / "session.lua") << example;
+  app::RunOptions o;
+  o.scenario = (dir / "session.lua").string();
+  o.out_dir = dir / "replay";
+  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  app::Runner run(o);
+  CHECK(run.simulation().particles().size() == 100);  // the 10 x 10 grid
+  CHECK(run.until() == 20);
+  const double rain_before = run.simulation().params().rain_intensity;
+  CHECK(rain_before > 0);
+  run_out(run, [&](app::Runner& r, std::int64_t step) {
+    const double rain = r.simulation().params().rain_intensity;
+    if (step == 500) CHECK(rain == rain_before);  // before the entry of step 500
+    if (step == 501 || step == 900) CHECK(rain == 0);
+    if (step == 901) CHECK(rain == 2);
+  });
+  CHECK(run.simulation().params().rain_intensity == 2);
+  REQUIRE(run.journal().size() == 2);
+  CHECK(run.journal()[0].step == 500);
+  CHECK(run.journal()[1].step == 900);
+  bool said = false;
+  for (std::size_t k = run.log().first(); k < run.log().end(); ++k)
+    said = said || run.log().at(k).text.find("the rain stops") != std::string::npos;
+  CHECK(said);
+}
