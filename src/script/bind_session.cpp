@@ -102,9 +102,13 @@ class Fields {
   std::int64_t whole(std::string_view key, std::int64_t low) {
     const Node* v = find(key);
     if (!v) throw error(key, "is missing");
-    if (v->type != LUA_TNUMBER || !v->integral || v->integer < low)
+    // A float with a whole value (1e3) counts too, up to 2^53 where floats stay exact.
+    const bool whole_float = v->type == LUA_TNUMBER && !v->integral && std::floor(v->number) == v->number &&
+                             std::fabs(v->number) <= 9007199254740992.0;
+    if (v->type != LUA_TNUMBER || !(v->integral || whole_float) ||
+        (v->integral ? v->integer : static_cast<lua_Integer>(v->number)) < low)
       throw error(key, "must be a whole number >= " + std::to_string(low));
-    return v->integer;
+    return v->integral ? v->integer : static_cast<std::int64_t>(v->number);
   }
   // Every field was read by the caller: any other key is a mistake.
   void done() const {
@@ -161,6 +165,8 @@ SessionEntry read_entry(const Node& node, const std::string& where) {
     if (field != "cohesion" && field != "friction_factor")
       throw f.error("paint", "must be \"cohesion\" or \"friction_factor\"");
     const std::int64_t rows = f.whole("rows", 0), cols = f.whole("cols", 0);
+    constexpr std::int64_t kMaxSide = 1 << 24;  // so rows * cols cannot overflow
+    if (rows > kMaxSide || cols > kMaxSide) throw f.error("rows", "and cols must be at most 16777216");
     const Node* values = f.find("values");
     if (!values || values->type != LUA_TTABLE ||
         static_cast<std::int64_t>(values->items.size()) != rows * cols)

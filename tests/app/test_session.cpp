@@ -275,8 +275,22 @@ TEST_CASE("session{} errors name the entry and the rule") {
                "steps must not decrease");
   expect_error("session { scenario = 'sim1', format = 2 }", "format 2: this rainslide reads format 1");
   expect_error("session { scenario = 'sim1', colour = 1 }", "unknown key 'colour'");
+  expect_error("session { scenario = 'sim1', journal = { {step = 1, paint = 'cohesion', rows = 1e12, "
+               "cols = 1e12, values = {}} } }",
+               "rows and cols must be at most 16777216");
+  expect_error("session { scenario = 'sim1', journal = { {step = 2.5, rain = 0} } }",
+               "step must be a whole number >= 0");
   expect_error("set { slope_angle = 30 }\nsession { scenario = 'sim1' }", "stands alone");
   expect_error("session { scenario = 'sim1' }\nat(1, function() end)", "stands alone");
+  // A whole number written as a float is a step all the same.
+  std::ofstream(dir / "s.lua") << "session { scenario = 'sim1', journal = { {step = 1e3, rain = 0} } }";
+  app::RunOptions o;
+  o.scenario = (dir / "s.lua").string();
+  const app::RunOptions opened = app::open_session(o);
+  REQUIRE(opened.journal.size() == 1);
+  CHECK(opened.journal[0].step == 1000);
+  CHECK(opened.scenario == "sim1");
+  CHECK(!opened.scenario_source);
 }
 
 TEST_CASE("save at a step, resume: the resumed folder is byte-identical to the uninterrupted run") {
