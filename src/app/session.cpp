@@ -127,6 +127,8 @@ std::string session_lua(const Runner& runner) {
   if (o.frame_interval > 0) out << "  frames = " << lua_number(o.frame_interval) << ",\n";
   out << "  quiet_stride = " << o.quiet_stride << ",\n";
   if (!o.initial_frames.empty()) out << "  from = " << lua_quoted(o.initial_frames.string()) << ",\n";
+  // The live view's policy decides the data once a callback fails: it goes on without it.
+  if (o.script_errors_pause) out << "  script_errors = \"pause\",\n";
   out << "  journal = {\n";
   for (const JournalEntry& e : runner.journal()) out << "    " << entry_lua(e) << ",\n";
   out << "  },\n}\n";
@@ -147,6 +149,7 @@ RunOptions session_options(RunOptions options, const script::Session& s) {
   if (!(options.frame_interval > 0)) o.frame_interval = s.frame_interval;
   o.quiet_stride = s.quiet_stride;
   if (options.initial_frames.empty()) o.initial_frames = s.initial_frames;
+  o.script_errors_pause = options.script_errors_pause || s.script_errors_pause;
   o.journal.clear();
   for (const script::SessionEntry& e : s.journal) o.journal.push_back(journal_entry(e));
   return o;

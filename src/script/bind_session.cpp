@@ -232,6 +232,10 @@ Session read_session(const Node& table) {
   if (f.find("quiet_stride"))
     s.quiet_stride = static_cast<int>(std::min<std::int64_t>(f.whole("quiet_stride", 1), 1 << 30));
   s.initial_frames = f.text("from");
+  const std::string errors = f.text("script_errors", "end");
+  if (errors != "end" && errors != "pause")
+    throw f.error("script_errors", "must be \"end\" (a headless run's policy) or \"pause\" (the live view's)");
+  s.script_errors_pause = errors == "pause";
   if (const Node* journal = f.find("journal")) {
     if (journal->type != LUA_TTABLE || !journal->names.empty())
       throw f.error("journal", "must be a list of entries");

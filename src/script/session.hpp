@@ -35,6 +35,8 @@ struct Session {
   double frame_interval = -1;           // [time] --frames; < 0: none
   int quiet_stride = 10;                // --quiet-stride
   std::string initial_frames;           // --from, or ""
+  bool script_errors_pause = false;     // a failing callback was disabled and the run went on
+                                        // (the live view's policy), rather than ending it
   std::vector<SessionEntry> journal;    // in the order they were applied
 };
 

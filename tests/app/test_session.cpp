@@ -419,3 +419,29 @@ TEST_CASE("the session{} example of docs/lua-api.md replays as its text says") {
     said = said || run.log().at(k).text.find("the rain stops") != std::string::npos;
   CHECK(said);
 }
+
+TEST_CASE("a live view's run that went on past a failing callback replays past it headless") {
+  const auto dir = fresh_dir("errors_pause");
+  const auto script = dir / "fails.lua";
+  std::ofstream(script) << kScenario << "at(3, function() error(\"boom\") end)\n";
+  app::RunOptions live = options(script, dir / "live");
+  live.script_errors_pause = true;  // as the live view runs
+  {
+    app::Runner run(live);
+    run_out(run, [](app::Runner& r, std::int64_t step) {
+      if (step == 400) r.apply(engine::SetRainIntensity{1.2});
+    });
+    CHECK(run.script_errors() == 1);
+  }
+  CHECK_THAT(read(dir / "live" / "session.lua"), Contains("script_errors = \"pause\""));
+  app::RunOptions replay;  // headless: the first error would end the run
+  replay.scenario = (dir / "live" / "session.lua").string();
+  replay.out_dir = dir / "replay";
+  replay.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  {
+    app::Runner replayed(replay);
+    run_out(replayed);  // completed, past the error
+    CHECK(replayed.script_errors() == 1);
+  }
+  require_same_data(dir / "live", dir / "replay");
+}
