@@ -1,6 +1,7 @@
 // Headless runs: signal-safe stop flag, progress on stderr only when it is a terminal.
 #include "app/headless.hpp"
 
+#include "app/snapshot_file.hpp"
 #include "app/terminal_text.hpp"
 #include "export/plots.hpp"
 #include "export/run_folder.hpp"
@@ -129,8 +130,23 @@ struct Lane {
 }  // namespace
 
 int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
-                 const BranchPlan& branch) {
+                 const SaveAt& save, const BranchPlan& branch) {
   const StopSignals signals;
+  bool save_due = save.time >= 0, save_failed = false;
+  auto save_if_due = [&] {  // after the step that reaches T (a resume may start past it); lane A
+    if (!save_due || runner.simulation().observables().rain_time < save.time - 1e-9) return;
+    save_due = false;
+    try {
+      save_snapshot_file(save.file, runner);
+      out << "[t = " << runner.simulation().observables().rain_time << "] saved "
+          << escape_controls(save.file.string()) << " (rainslide run --resume "
+          << escape_controls(save.file.string()) << " continues from here)\n";
+    } catch (const std::exception& error) {
+      save_failed = true;
+      err << "rainslide: --save-at: " << escape_controls(error.what()) << '\n';
+    }
+  };
+  save_if_due();
   const bool progress = !quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
@@ -180,6 +196,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
       Lane& lane = lanes[k];
       if (!lane.more) continue;
       lane.more = lane.runner->step();
+      if (k == 0 && lane.more) save_if_due();
       const auto request = lane.runner->take_fork_request();
       const auto& o = lane.runner->simulation().observables();
       try {
@@ -217,6 +234,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
     }
   }
   if (progress) err << '\r' << std::string(100, ' ') << '\r' << std::flush;
+  save_if_due();  // the last step (T at the horizon)
   print_log();
   if (said_dropped > 0)
     out << said_dropped << " more bytes of say() output not shown"
@@ -248,6 +266,7 @@ int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std:
   // The worst of the lanes: an output failure first, then A's status, then B's.
   for (const Lane& lane : lanes)
     if (!lane.runner->output_error().empty()) return kExitOutput;  // the reason is in the log
+  if (save_failed) return kExitOutput;  // the reason is above
   for (const Lane& lane : lanes)
     if (const int code = exit_code_for(lane.runner->status()); code != kExitOk) return code;
   if (branch_pending) return kExitUsage;

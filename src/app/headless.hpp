@@ -38,11 +38,18 @@ class StopSignals {
 // Whether a stop signal arrived (a plain function, for RunOptions::interrupt_requested).
 bool stop_requested();
 
-// Runs to the horizon (or Ctrl-C / SIGTERM), finishing the outputs; returns the exit status.
-// A fork (the plan, or the scenario's branch()) adds lane B, stepped in lockstep with the
-// run; the exit status is the worse of the two lanes'.
+// --save-at T FILE: a snapshot file written once the rain clock reaches T (< 0: none).
+struct SaveAt {
+  double time = -1;
+  std::filesystem::path file;
+};
+
+// Runs to the horizon (or Ctrl-C / SIGTERM), finishing the outputs; returns the exit status
+// (5 when the snapshot file of `save` could not be written: the run went on). A fork (the
+// plan, or the scenario's branch()) adds lane B, stepped in lockstep with the run; the exit
+// status is the worse of the two lanes'.
 int run_headless(Runner& runner, bool plots, bool quiet, std::ostream& out, std::ostream& err,
-                 const BranchPlan& branch = {});
+                 const SaveAt& save = {}, const BranchPlan& branch = {});
 // Comparison plots of two lanes' folders (DIR/comparison for DIR/A and DIR/B, else under A's
 // folder), lane B labelled with what differs; returns a line saying where they went or why
 // not. Never throws.

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/snapshot_file.hpp"
 #include "tui/history.hpp"
 #include "tui/lanes.hpp"
 #include "tui/layout.hpp"
@@ -431,6 +432,7 @@ class LiveLoop {
       case tui::Request::kNextAvalanche: start_chase(); break;
       case tui::Request::kFork: fork_rain_switched(); break;
       case tui::Request::kCloseLane: close_lane_b("closed"); break;
+      case tui::Request::kSaveSnapshot: save_snapshot(); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
         // Both lanes run it: after a fork the one difference between them stays the branch.
@@ -707,6 +709,19 @@ class LiveLoop {
                                          (runner_->options().out_dir.empty()
                                               ? std::string()
                                               : ", files in " + runner_->options().out_dir.string()));
+  }
+
+  // W: the run now as a snapshot file in its folder, to go on with tomorrow.
+  void save_snapshot() {
+    const auto& dir = runner_->options().out_dir;
+    if (dir.empty()) return note(tui::LogEntry::Kind::kWarning, "save: no output folder (start with --out DIR)");
+    const auto file = dir / ("step" + std::to_string(current_step()) + ".snapshot");
+    try {
+      save_snapshot_file(file, *runner_);
+      note(tui::LogEntry::Kind::kInfo, "saved " + file.string() + " (rainslide --resume " + file.string() + " goes on from here)");
+    } catch (const std::exception& e) {
+      note(tui::LogEntry::Kind::kError, std::string("save failed, the run goes on: ") + e.what());
+    }
   }
 
   void export_now() {

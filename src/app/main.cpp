@@ -12,6 +12,7 @@
 #include "app/terminal_text.hpp"
 #include "app/runner.hpp"
 #include "app/snapshot.hpp"
+#include "app/snapshot_file.hpp"
 #include "engine/param_table.hpp"
 #include "engine/units.hpp"
 #include "export/plots.hpp"
@@ -28,10 +29,6 @@ namespace {
 // The non-interactive bare command runs this far, so it stays quick.
 constexpr double kSummaryHorizon = 1500;  // past the first avalanches of Sim 1 (t ~ 1060)
 
-std::filesystem::path default_out_dir(const std::string& scenario) {
-  return std::filesystem::path("runs") / std::filesystem::path(scenario).stem();
-}
-
 // The bare command's runs (the live view, or its headless fallback) go under the user's data
 // folder, time-stamped, never into the current folder (often a source checkout):
 // $XDG_DATA_HOME/rainslide/runs/<scenario>-YYYYMMDD-HHMMSS (~/.local/share/...); without a
@@ -41,7 +38,7 @@ std::filesystem::path live_out_dir(const std::string& scenario) {
   if (const char* data = std::getenv("XDG_DATA_HOME"); data && *data == '/') base = data;
   else if (const char* home = std::getenv("HOME"); home && *home == '/')
     base = std::filesystem::path(home) / ".local" / "share";
-  else return default_out_dir(scenario);
+  else return app::default_out_dir(scenario);
   const std::time_t now = std::time(nullptr);
   std::tm local{};
   localtime_r(&now, &local);
@@ -53,10 +50,20 @@ std::filesystem::path live_out_dir(const std::string& scenario) {
   return std::filesystem::exists(dir, ec) ? app::next_free_folder(dir) : dir;
 }
 
-// Builds a runner, turning each kind of failure into its message and exit status.
-std::unique_ptr<app::Runner> make_runner(const app::RunOptions& options, int& exit_code) {
+// Builds a runner (a fresh one, or one resumed from a snapshot file), turning each kind of
+// failure into its message and exit status.
+std::unique_ptr<app::Runner> make_runner(const app::CliRequest& request, int& exit_code) {
   try {
-    return std::make_unique<app::Runner>(options);
+    if (request.resume_file.empty()) return std::make_unique<app::Runner>(request.run);
+    const bool progress = !request.quiet && isatty(STDERR_FILENO);
+    auto runner = app::resume(request.resume_file, request.run, [&](std::int64_t done, std::int64_t total) {
+      if (progress) std::cerr << "\rresuming: replaying step " << done << " of " << total << std::flush;
+    });
+    if (progress) std::cerr << '\n';
+    return runner;
+  } catch (const app::SnapshotFileError& error) {  // before ScriptError: both are runtime_errors
+    std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
+    exit_code = app::kExitUsage;
   } catch (const rainslide::script::ScriptError& error) {
     // The script's own words reach the terminal escaped (a scenario may print anything).
     std::cerr << "rainslide: " << app::escape_controls(error.what()) << '\n';
@@ -131,10 +138,10 @@ int main(int argc, char** argv) {
   if (!app::parse_command_line(argc, argv, request, exit_code)) return exit_code;
   request.run.lua_dir = app::find_lua_dir();
   request.run.version = app::version_string();
-  if (request.run.out_dir.empty() && request.mode == app::Mode::kRun)
-    request.run.out_dir = default_out_dir(request.run.scenario);
-  if (request.run.out_dir.empty() && request.mode == app::Mode::kLive)
-    request.run.out_dir = live_out_dir(request.run.scenario);
+  if (request.run.out_dir.empty() && request.resume_file.empty()) {  // a resume: the file's
+    if (request.mode == app::Mode::kRun) request.run.out_dir = app::default_out_dir(request.run.scenario);
+    if (request.mode == app::Mode::kLive) request.run.out_dir = live_out_dir(request.run.scenario);
+  }
 
   switch (request.mode) {
     case app::Mode::kParams: return print_params();
@@ -150,9 +157,10 @@ int main(int argc, char** argv) {
       }
       const app::StopSignals signals;  // from before the scenario's top level runs
       request.run.interrupt_requested = app::stop_requested;
-      auto runner = make_runner(request.run, exit_code);
+      auto runner = make_runner(request, exit_code);
       if (!runner) return exit_code;
-      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr, branch);
+      return app::run_headless(*runner, request.plots, request.quiet, std::cout, std::cerr,
+                               {request.save_at, request.save_file}, branch);
     }
     case app::Mode::kLive: break;
   }
@@ -161,7 +169,7 @@ int main(int argc, char** argv) {
     if (request.run.until <= 0) request.run.until = kSummaryHorizon;
     const app::StopSignals signals;
     request.run.interrupt_requested = app::stop_requested;
-    auto runner = make_runner(request.run, exit_code);
+    auto runner = make_runner(request, exit_code);
     if (!runner) return exit_code;
     const int status = app::run_headless(*runner, true, false, std::cout, std::cerr);
     std::cout << "(stdout is not a terminal, so this ran headless to t = " << runner->until()
@@ -171,7 +179,7 @@ int main(int argc, char** argv) {
   request.run.script_errors_pause = true;  // in class, a script error pauses the lesson
   // Ctrl-C in the view ends a callback that is running, as between steps.
   request.run.interrupt_requested = [] { return rainslide::tui::Terminal::stop_signal() != 0; };
-  auto runner = make_runner(request.run, exit_code);
+  auto runner = make_runner(request, exit_code);
   if (!runner) return exit_code;
   app::LiveOptions live;
   live.branch_at = request.branch_at;
@@ -179,7 +187,8 @@ int main(int argc, char** argv) {
   if (request.run.scenario.size() > 4 &&
       request.run.scenario.compare(request.run.scenario.size() - 4, 4, ".lua") == 0)
     live.scenario_file = request.run.scenario;
-  const app::RunOptions options = request.run;
+  // A resumed run reloads as the session it replayed (from its start, into a folder of its own).
+  const app::RunOptions options = request.resume_file.empty() ? request.run : runner->options();
   // A reload is a new run: it writes a folder of its own next to the first (DIR.2, DIR.3 ...,
   // as a rewind does), so no run's files overwrite another's.
   live.make_runner = [options] {

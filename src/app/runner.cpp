@@ -1,6 +1,8 @@
 // The runner loop shared by the live view and the headless mode.
 #include "app/runner.hpp"
 
+#include "app/session.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -73,7 +75,9 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
   script_options.disable_failing_callbacks = options.script_errors_pause;
   script_options.interrupt_requested = options.interrupt_requested;
   std::unique_ptr<script::Scenario> scenario =
-      is_script_path(options.scenario)
+      options.scenario_source
+          ? script::Scenario::load_string(*options.scenario_source, options.scenario, script_options)
+      : is_script_path(options.scenario)
           ? script::Scenario::load(options.scenario, script_options)
           : script::Scenario::load_string(preset_script(options.scenario),
                                           "(preset " + options.scenario + ")", script_options);
@@ -88,15 +92,22 @@ std::unique_ptr<script::Scenario> load_scenario(const RunOptions& options, engin
 
 void Runner::check(const RunOptions& options) {
   engine::Params params;
-  load_scenario(options, params);
+  load_scenario(open_session(options), params);
 }
 
 Runner::Runner(RunOptions options) : Runner(std::move(options), false) {}
 
 Runner::Runner(RunOptions options, bool replaying)
-    : options_(std::move(options)), start_ns_(now_ns()), replaying_(replaying) {
+    : options_(open_session(std::move(options))), start_ns_(now_ns()), replaying_(replaying) {
   engine::Params params;
   scenario_ = load_scenario(options_, params);
+  scenario_text_ = options_.scenario_source;
+  if (!scenario_text_ && is_script_path(options_.scenario)) {  // as loaded: session.lua embeds it
+    std::ifstream in(options_.scenario, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    scenario_text_ = text.str();
+  }
   scenario_name_ = scenario_->name();
   reading_ = scenario_->reading();
   until_ = options_.until > 0 ? options_.until : scenario_->until();
@@ -123,6 +134,7 @@ Runner::Runner(RunOptions options, bool replaying)
     finish(RunStatus::kInterrupted);
   }
   start_branch_calls_ = scenario_->branch_calls();
+  if (!replaying_) write_session();
 }
 
 Runner::~Runner() {
@@ -277,6 +289,7 @@ void Runner::handle(const script::StepRequests& requests) {
 
 bool Runner::step() {
   poll();
+  replay_due();
   if (status_ != RunStatus::kRunning) return false;
   try {
     simulation_->step();
@@ -317,7 +330,7 @@ bool Runner::step() {
 }
 
 void Runner::apply(const engine::Command& command) {
-  journal_.push_back({simulation_->observables().step, command});
+  record({simulation_->observables().step, command});
   try {
     simulation_->apply(command);
   } catch (const std::invalid_argument& error) {
@@ -331,13 +344,36 @@ void Runner::replay(const JournalEntry& entry) {
   else apply(std::get<engine::Command>(entry.what));
 }
 
+void Runner::replay_due() {
+  const std::int64_t now = simulation_->observables().step;
+  while (status_ == RunStatus::kRunning && replayed_ < options_.journal.size() &&
+         options_.journal[replayed_].step <= now)
+    replay(options_.journal[replayed_++]);
+}
+
+void Runner::record(JournalEntry entry) {
+  if (status_ != RunStatus::kRunning) return;  // nothing follows the end to replay it into
+  journal_.push_back(std::move(entry));
+  if (!replaying_) write_session();
+}
+
+void Runner::write_session() {
+  if (!writer_ || session_failed_) return;
+  try {
+    write_file_atomically(writer_->dir() / "session.lua", session_lua(*this));
+  } catch (const std::exception& error) {
+    session_failed_ = true;
+    log(LogLine::Kind::kWarning, std::string(error.what()) + " (the run goes on without it)");
+  }
+}
+
 void Runner::take_branch_side(int ordinal) {
-  journal_.push_back({simulation_->observables().step, BranchSide{ordinal}});
+  record({simulation_->observables().step, BranchSide{ordinal}});
   scenario_->take_branch_side(ordinal);
 }
 
 void Runner::run_lua(const std::string& code) {
-  journal_.push_back({simulation_->observables().step, LuaLine{code}});
+  record({simulation_->observables().step, LuaLine{code}});
   line_running_ = &code;
   struct Clear {
     const std::string*& line;
@@ -411,6 +447,7 @@ void Runner::finish(RunStatus status) {
   if (status_ != RunStatus::kRunning) return;
   status_ = status;
   if (!writer_) return;
+  write_session();
   try {
     writer_->finish(*simulation_, status_name(status), run_message(), wall_seconds());
   } catch (const std::exception& error) {
@@ -449,12 +486,12 @@ std::unique_ptr<Runner> Runner::replay(std::filesystem::path out_dir, const Jour
                                        std::int64_t total) const {
   RunOptions options = options_;
   options.out_dir = std::move(out_dir);
+  // The entries are replayed by step(), each at its step (replay_due), then those due at `step`.
+  options.journal.assign(journal.begin(),
+                         journal.begin() + static_cast<std::ptrdiff_t>(std::min(entries, journal.size())));
   std::unique_ptr<Runner> fresh(new Runner(std::move(options), true));
-  for (std::size_t k = 0; k < entries && k < journal.size(); ++k) {
-    fresh->step_replay_to(journal[k].step, progress, total);
-    fresh->replay(journal[k]);
-  }
   fresh->step_replay_to(step, progress, total);
+  fresh->replay_due();
   if (check) {
     const std::string difference = first_difference(fresh->simulation(), *check);
     if (!difference.empty())
@@ -467,6 +504,7 @@ std::unique_ptr<Runner> Runner::replay(std::filesystem::path out_dir, const Jour
 
 void Runner::end_replay(const Runner& from) {
   replaying_ = false;
+  write_session();
   pause_request_ = PauseRequest::kNone;
   restore_request_.reset();
   fork_request_.reset();

@@ -49,6 +49,11 @@ struct RunOptions {
   // Read while script code runs (script::ScenarioOptions::interrupt_requested): true ends the
   // running callback and the run (kInterrupted, outputs complete up to the step). Null: never.
   bool (*interrupt_requested)() = nullptr;
+  // Set by a session or snapshot file (app/session.hpp): the scenario's text (scenario is then
+  // the name it ran under, for messages and require), and the journal the run replays, each
+  // entry at its step (step() applies those due first). Also how restore() replays.
+  std::optional<std::string> scenario_source;
+  Journal journal;
 };
 
 using LogLine = tui::LogEntry;  // the one log line type (tui/log.hpp)
@@ -142,6 +147,11 @@ class Runner {
                                                 const Progress& progress = {},
                                                 std::int64_t target_step = -1) const;
   [[nodiscard]] const Journal& journal() const { return journal_; }
+  // Applies the entries of options().journal due at this step (step() does so before each
+  // step; after stepping to a snapshot's step, the entries of that step are due too).
+  void replay_due();
+  // The scenario's text as this run loaded it (session.lua embeds it); none for a preset.
+  [[nodiscard]] const std::optional<std::string>& scenario_text() const { return scenario_text_; }
   // Named snapshots ('b' in the view, snapshot(name) in Lua); a name taken again is replaced.
   void bookmark(std::string name);
   [[nodiscard]] const std::vector<RunSnapshot>& bookmarks() const { return bookmarks_; }
@@ -200,6 +210,8 @@ class Runner {
   void log_script_error(const script::ScriptError& error);
   [[nodiscard]] std::string run_message() const;
   void note_events();
+  void record(JournalEntry entry);  // into the journal, and DIR/session.lua
+  void write_session();             // DIR/session.lua now (a failure is a warning, once)
   double wall_seconds() const;
   RunOptions options_;
   std::string scenario_name_;
@@ -228,6 +240,9 @@ class Runner {
   };
   std::future<ExportOutcome> export_job_;  // a background export, if one is running
   Journal journal_;                   // what was applied from outside, in order
+  std::size_t replayed_ = 0;          // entries of options_.journal applied so far
+  std::optional<std::string> scenario_text_;
+  bool session_failed_ = false;       // DIR/session.lua could not be written (said once)
   std::vector<RunSnapshot> bookmarks_;
   bool replaying_ = false;            // inside restore(): quiet, requests dropped
   bool accept_restore_ = false;

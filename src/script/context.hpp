@@ -23,6 +23,7 @@
 #include "engine/rng.hpp"
 #include "engine/simulation.hpp"
 #include "script/scenario.hpp"
+#include "script/session.hpp"
 
 namespace rainslide::script {
 
@@ -131,6 +132,7 @@ struct Context {
   bool set_called = false;
   std::string name;
   double until = 3000;
+  std::optional<Session> session;  // session{}: the file is a recorded run (bind_session.cpp)
   engine::Rng rng;  // math.random
 
   // The run.

@@ -58,6 +58,8 @@ constexpr std::array kTable{
     KeyBinding{'F', "F", "fork lane B here with the rain switched (any change: :branch(fn))",
                A::kFork},
     KeyBinding{'X', "X", "close lane B (its run folder is complete)", A::kCloseLane},
+    KeyBinding{'W', "W", "save the run to a snapshot file (rainslide --resume FILE goes on)",
+               A::kSaveSnapshot},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

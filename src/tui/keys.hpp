@@ -59,6 +59,7 @@ enum class Action {
   kNextAvalanche,  // full speed to the next event, watch it, pause at its end
   kFork,           // fork lane B here with the rain switched (on -> off, off -> on)
   kCloseLane,      // end lane B (its folder stays complete)
+  kSaveSnapshot,   // a snapshot file of the run now (--resume FILE goes on from there)
   kRedraw,
   kCommandLine,
 };

@@ -86,6 +86,7 @@ enum class Request {
   kNextAvalanche,  // the live loop runs to the next event, slows down, pauses at its end
   kFork,         // the live loop forks lane B with the rain switched
   kCloseLane,
+  kSaveSnapshot,   // the live loop writes a snapshot file into the run's folder
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,
