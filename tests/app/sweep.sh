@@ -97,6 +97,16 @@ for task in 1 2; do SLURM_ARRAY_TASK_ID=$task bash f/slurm.sh >/dev/null 2>&1; d
 expect 0 "2 completed, 0 failed, 0 missing" -- "$bin" sweep --collect --out f
 check "a task id beyond the array is refused" -- bash -c "! SLURM_ARRAY_TASK_ID=3 bash f/slurm.sh 2>/dev/null"
 
+# A point that fails is recorded with its status, exit code and reason; the others run on.
+cat > fails.lua <<'LUA'
+scenario { name = "fails", preset = "sim1", horizon = 2 }
+at(1, function() if param("slope_angle") > 20.5 then error("too steep for this test") end end)
+LUA
+expect 1 "point slope_angle=21_seed=1: failed (exit 3" -- "$bin" sweep fails.lua --vary slope_angle=20,21,22 --set grid_nx=3 --set grid_ny=3 --jobs 2 --out x
+check "the failed points are rows with status, exit code and reason; the good one completed" -- \
+  test "$(grep -c ',script_error,3,.*too steep for this test' x/sweep.csv)" -eq 2 -a \
+       "$(grep -c '^slope_angle=20_seed=1,20,1,completed,0,' x/sweep.csv)" -eq 1
+
 # A sweep file: its vary and seeds, the command line's --set after its set{}, and a summary.
 cat > grains.lua <<'LUA'
 sweep {
