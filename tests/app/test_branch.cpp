@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "app/folder_compare.hpp"
 #include "app/runner.hpp"
 
 using namespace rainslide;
@@ -11,27 +12,9 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rainslide_test_branch_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  REQUIRE(in);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void require_same_data(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* file : {"timeseries.csv", "events.csv", "triggers.csv", "particles.csv"}) {
-    INFO(a.filename().string() << " vs " << b.filename().string() << ": " << file);
-    CHECK(read(a / file) == read(b / file));
-  }
-}
+std::filesystem::path fresh_dir(const std::string& name) { return testing::fresh_dir("branch", name); }
+using testing::read_file;
+using testing::require_same_data;
 
 // Lua state that decides the run (a counter and math.random), then `extra` at the end.
 std::filesystem::path write_scenario(const std::filesystem::path& dir, const std::string& name,
@@ -108,7 +91,7 @@ TEST_CASE("a fork from a callback: lane B runs fn from that step, lane A goes on
   b.reset();
   require_same_data(dir / "plain", dir / "A");
   require_same_data(dir / "changed", dir / "B");
-  CHECK(read(dir / "A" / "timeseries.csv") != read(dir / "B" / "timeseries.csv"));
+  CHECK(read_file(dir / "A" / "timeseries.csv") != read_file(dir / "B" / "timeseries.csv"));
 }
 
 TEST_CASE("a fork from the ':' line, and one by a command, equal runs that made the change there") {

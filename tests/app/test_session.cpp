@@ -6,6 +6,7 @@
 #include <functional>
 #include <sstream>
 
+#include "app/folder_compare.hpp"
 #include "app/runner.hpp"
 #include "app/session.hpp"
 #include "app/snapshot.hpp"
@@ -16,38 +17,12 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rainslide_test_session_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  REQUIRE(in);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// run.json without the lines that differ between identical runs (wall time).
-std::string run_json(const std::filesystem::path& dir) {
-  std::istringstream lines(read(dir / "run.json"));
-  std::string out;
-  for (std::string line; std::getline(lines, line);)
-    if (line.find("\"wall_seconds\"") == std::string::npos) out += line + "\n";
-  return out;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return testing::fresh_dir("session", name); }
+using testing::read_file;
 
 void require_same_data(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* file :
-       {"timeseries.csv", "events.csv", "triggers.csv", "particles.csv", "frames.xyz"}) {
-    INFO(file << ": " << a.string() << " vs " << b.string());
-    REQUIRE(std::filesystem::exists(a / file));
-    CHECK(read(a / file) == read(b / file));
-  }
-  CHECK(run_json(a) == run_json(b));
+  testing::require_same_data(a, b, {"timeseries.csv", "events.csv", "triggers.csv", "particles.csv", "frames.xyz"});
+  CHECK(testing::run_json_without_wall_time(a) == testing::run_json_without_wall_time(b));
 }
 
 // Lua state that decides the run: a counter, math.random, a lesson part-way through, a branch.
@@ -160,9 +135,9 @@ TEST_CASE("session.lua of a run with a rewind in the middle replays to the same 
   }
   require_same_data(folder, dir / "replay");
   // A replay records itself alike: its session.lua is the recorded one.
-  CHECK(read(dir / "replay" / "session.lua") == read(folder / "session.lua"));
+  CHECK(read_file(dir / "replay" / "session.lua") == read_file(folder / "session.lua"));
   // The rewound-away command of step 600 changed the first run (so dropping it was tested).
-  CHECK(read(dir / "run" / "timeseries.csv") != read(folder / "timeseries.csv"));
+  CHECK(read_file(dir / "run" / "timeseries.csv") != read_file(folder / "timeseries.csv"));
 }
 
 TEST_CASE("a lane that is the branch side of branch() replays as that lane") {
@@ -178,7 +153,7 @@ TEST_CASE("a lane that is the branch side of branch() replays as that lane") {
       if (step == 100) r.take_branch_side(1);
     });
   }
-  CHECK_THAT(read(dir / "lane" / "session.lua"), Contains("{step = 100, branch_side = 1}"));
+  CHECK_THAT(read_file(dir / "lane" / "session.lua"), Contains("{step = 100, branch_side = 1}"));
   app::RunOptions replay;
   replay.scenario = (dir / "lane" / "session.lua").string();
   replay.out_dir = dir / "replay";
@@ -188,10 +163,10 @@ TEST_CASE("a lane that is the branch side of branch() replays as that lane") {
     run_out(replayed);
   }
   require_same_data(dir / "lane", dir / "replay");
-  CHECK_THAT(read(dir / "replay" / "log.txt"), Contains("branch side: rain stopped"));
+  CHECK_THAT(read_file(dir / "replay" / "log.txt"), Contains("branch side: rain stopped"));
   // fn ran in the lane and not in the main run, which went on otherwise.
-  CHECK(read(dir / "main" / "timeseries.csv") != read(dir / "lane" / "timeseries.csv"));
-  CHECK_THAT(read(dir / "main" / "log.txt"), !Contains("branch side"));
+  CHECK(read_file(dir / "main" / "timeseries.csv") != read_file(dir / "lane" / "timeseries.csv"));
+  CHECK_THAT(read_file(dir / "main" / "log.txt"), !Contains("branch side"));
 }
 
 TEST_CASE("session.lua reads back every journal entry bit for bit and byte for byte") {
@@ -433,7 +408,7 @@ TEST_CASE("a live view's run that went on past a failing callback replays past i
     });
     CHECK(run.script_errors() == 1);
   }
-  CHECK_THAT(read(dir / "live" / "session.lua"), Contains("script_errors = \"pause\""));
+  CHECK_THAT(read_file(dir / "live" / "session.lua"), Contains("script_errors = \"pause\""));
   app::RunOptions replay;  // headless: the first error would end the run
   replay.scenario = (dir / "live" / "session.lua").string();
   replay.out_dir = dir / "replay";

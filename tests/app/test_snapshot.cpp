@@ -5,6 +5,7 @@
 #include <functional>
 #include <sstream>
 
+#include "app/folder_compare.hpp"
 #include "app/runner.hpp"
 #include "app/snapshot.hpp"
 
@@ -13,36 +14,12 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rainslide_test_snapshot_" + name);
-  for (int n = 1; n <= 4; ++n) std::filesystem::remove_all(dir.string() + "." + std::to_string(n));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
-
-std::string read(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  REQUIRE(in);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// run.json without its one line that may differ between identical runs.
-std::string run_json(const std::filesystem::path& dir) {
-  std::istringstream lines(read(dir / "run.json"));
-  std::string out;
-  for (std::string line; std::getline(lines, line);)
-    if (line.find("\"wall_seconds\"") == std::string::npos) out += line + "\n";
-  return out;
-}
+std::filesystem::path fresh_dir(const std::string& name) { return testing::fresh_dir("snapshot", name); }
+using testing::read_file;
 
 void require_same_folders(const std::filesystem::path& a, const std::filesystem::path& b) {
-  for (const char* file : {"timeseries.csv", "events.csv", "triggers.csv", "particles.csv"}) {
-    INFO(file);
-    CHECK(read(a / file) == read(b / file));
-  }
-  CHECK(run_json(a) == run_json(b));
+  testing::require_same_data(a, b);
+  CHECK(testing::run_json_without_wall_time(a) == testing::run_json_without_wall_time(b));
 }
 
 // Lua state that decides the run: a counter, math.random, a lesson coroutine part-way through,
@@ -145,8 +122,8 @@ TEST_CASE("a restored run writes byte-identical files to an uninterrupted one; t
   restored.reset();
   require_same_folders(dir / "reference", dir / "run.2");
   // The command after T changed the original's future (so dropping it was a real test).
-  CHECK(read(dir / "run" / "timeseries.csv") != read(dir / "reference" / "timeseries.csv"));
-  CHECK_THAT(read(dir / "run.2" / "log.txt"), Contains("(replay) event 1"));
+  CHECK(read_file(dir / "run" / "timeseries.csv") != read_file(dir / "reference" / "timeseries.csv"));
+  CHECK_THAT(read_file(dir / "run.2" / "log.txt"), Contains("(replay) event 1"));
 }
 
 TEST_CASE("a snapshot at step 0 restores to a run that goes on like any other") {
