@@ -243,8 +243,8 @@ std::string duration_text(double seconds) {
   return text;
 }
 
-// sweep.csv and plots/ from every point's folder; returns how many points are not complete.
-std::size_t summarize(const std::filesystem::path& dir, const SweepPlan& plan,
+// sweep.csv and plots/ from every point's folder; returns the points as read.
+std::vector<SweepPoint> summarize(const std::filesystem::path& dir, const SweepPlan& plan,
                       const std::filesystem::path& lua_dir, std::ostream& out) {
   std::vector<SweepPoint> points = plan.points;
   std::size_t missing = 0, failed = 0;
@@ -270,7 +270,7 @@ std::size_t summarize(const std::filesystem::path& dir, const SweepPlan& plan,
       out << "plots failed: " << e.what() << '\n';
     }
   }
-  return missing;
+  return points;
 }
 
 // One child: `rainslide run ...` in a process group of its own (the driver forwards signals
@@ -471,16 +471,13 @@ int collect(const SweepRequest& request, std::ostream& out, std::ostream& err) {
   }
   const SweepPlan plan = plan_from_json(j, file);
   const exporter::FolderLock lock(request.out_dir);
-  const std::size_t missing = summarize(request.out_dir, plan, request.lua_dir, out);
-  if (missing == 0) return kExitOk;
-  std::vector<SweepPoint> points = plan.points;
   std::string names;
-  std::size_t listed = 0;
-  for (auto& p : points) {
-    read_point(request.out_dir, p);
+  std::size_t missing = 0;
+  for (const auto& p : summarize(request.out_dir, plan, request.lua_dir, out)) {
     if (p.status != "missing" && p.status != "incomplete") continue;
-    if (listed++ < 20) names += (names.empty() ? "" : ", ") + p.name;
+    if (missing++ < 20) names += (names.empty() ? "" : ", ") + p.name;
   }
+  if (missing == 0) return kExitOk;
   err << missing << " point" << (missing == 1 ? "" : "s") << " still missing: " << names
       << (missing > 20 ? ", ..." : "") << "\n";
   return kExitFailure;
