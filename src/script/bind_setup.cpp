@@ -141,6 +141,9 @@ void apply_scenario(lua_State* L, Context& c) {
     if (horizon->type != LUA_TNUMBER || !(horizon->number > 0) || !std::isfinite(horizon->number))
       throw std::invalid_argument("scenario{}: horizon must be a time > 0 (rain clock), got " +
                                   describe(*horizon));
+    if (horizon->number > 1e6)  // as --until: 300 times the paper's 3000
+      throw std::invalid_argument("scenario{}: horizon = " + engine::param_to_string(horizon->number) +
+                                  " is longer than the longest horizon, 1e6 (as --until)");
     c.until = horizon->number;
   }
   if (const Value* seed = find("seed")) {

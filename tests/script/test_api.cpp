@@ -17,6 +17,13 @@ TEST_CASE("scenario{} names the run - picks a preset - a horizon and a seed") {
   CHECK(s->params().static_friction_dry == 0.85);
 }
 
+TEST_CASE("a horizon past 1e6 is refused at its line, as --until is") {
+  CHECK_THROWS_WITH(Scenario::load_string("scenario { horizon = 2e6 }", "scenarios/h.lua", test_options()),
+                    Catch::Matchers::Contains("scenarios/h.lua:1:") &&
+                        Catch::Matchers::Contains("longer than the longest horizon, 1e6"));
+  CHECK(Scenario::load_string("scenario { horizon = 1e6 }", "scenarios/h.lua", test_options())->until() == 1e6);
+}
+
 TEST_CASE("without scenario{} the name is the file stem and the horizon 3000") {
   auto s = Scenario::load_string("", "scenarios/my_lesson.lua", test_options());
   CHECK(s->name() == "my_lesson");
