@@ -477,8 +477,18 @@ tm send-keys -t "$T" X
 wait_for 'lane B closed; its files are complete' 5
 grep -q '"status": "interrupted"' "$WORK/out_branch.2/run.json" || fail "closing lane B did not finish its run.json"
 wait_for '─ status ─' 3
+# W saves a snapshot file that `rainslide run --resume` takes (issue 12 item 6).
+tm send-keys -t "$T" Space
+tm send-keys -t "$T" W
+for ((i = 0; i < 100; i++)); do compgen -G "$WORK/out_branch/step*.snapshot" >/dev/null && break; sleep 0.05; done
+snap=$(ls "$WORK"/out_branch/step*.snapshot 2>/dev/null | head -n 1)
+grep -q "saved $snap" "$WORK/out_branch/log.txt" || fail "the log does not name the snapshot file"
+[[ -n $snap ]] || fail "W wrote no DIR/stepN.snapshot"
+"$BIN" run --resume "$snap" --until 40 --out "$WORK/resumed" -q >/dev/null 2>&1 </dev/null ||
+  fail "rainslide run --resume $snap failed"
+[[ -f $WORK/resumed/run.json ]] || fail "the resumed run wrote no run.json"
 tm send-keys -t "$T" q
 for ((i = 0; i < 100; i++)); do [[ -s $WORK/status5 ]] && break; sleep 0.05; done
 [[ $(cat "$WORK/status5" 2>/dev/null) == 0 ]] || fail "q did not exit 0 after a branch"
-pass "F forks lane B (rain stopped) with its own status and folder, ':' runs in both, X closes it"
+pass "F forks lane B (rain stopped) with its own status and folder, ':' runs in both, X closes it; W saves a snapshot file that --resume takes"
 echo "PASS: tui end-to-end"
