@@ -151,7 +151,10 @@ TEST_CASE("branch() in the scenario's start forks nothing and says why") {
 // lane B slides too, at the same moment, and then has far fewer avalanches by t = 1300.
 TEST_CASE("the classroom's what-if lesson: rain stopped just before the first avalanche") {
 #ifdef RAINSLIDE_SANITIZE_BUILD
-  SKIP("two full-size sim1 lanes to t = 1300: the Release build asserts the lesson");
+  // Two full-size sim1 lanes to t = 1300 take many minutes under the sanitizers; the forks
+  // themselves are checked there by the tests above, the lesson's outcome by the Release build.
+  WARN("cut short under the sanitizers");
+  return;
 #endif
   app::RunOptions o;
   o.scenario = "sim1";
