@@ -38,7 +38,11 @@ foreach(target IN LISTS rainslide_fuzz_targets)
   endif()
   if(RAINSLIDE_BUILD_TESTS)
     rainslide_fuzz_target(${target} replay)
+    set(extra_seeds)
+    if(target STREQUAL "scenario")
+      set(extra_seeds "${RAINSLIDE_SOURCE_DIR}/scenarios")  # the shipped scenarios, not copies
+    endif()
     add_test(NAME "fuzz: ${target} corpus replays"
-             COMMAND replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}")
+             COMMAND replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target}" ${extra_seeds})
   endif()
 endforeach()

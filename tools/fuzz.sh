@@ -31,6 +31,19 @@ cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz >/dev/null
 echo "fuzz: built in $(( $(date +%s) - start )) s"
 
+# Seeds kept where they live, not copied: the shipped scenarios, and every ```lua block of the
+# docs (extracted afresh, so the seeds follow the docs).
+seeds=build/fuzz/seeds/scenario
+rm -rf "$seeds"
+mkdir -p "$seeds"
+for doc in docs/lua-api.md docs/classroom.md; do
+  awk -v out="$seeds/$(basename "$doc" .md)" '
+    /^ *```lua$/ { n++; inside = 1; next }
+    /^ *```$/ { inside = 0; next }
+    inside { print > (out "-" n ".lua") }' "$doc"
+done
+extra() { [ "$1" = scenario ] && echo "scenarios $seeds"; }
+
 failed=0
 for t in "${targets[@]}"; do
   work=build/fuzz/corpus/$t findings=build/fuzz/findings/$t log=build/fuzz/fuzz-$t.log
@@ -39,11 +52,12 @@ for t in "${targets[@]}"; do
   status=0
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     "build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=25 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$findings/" "$work" "fuzz/corpus/$t" >"$log" 2>&1 ||
+    -print_final_stats=1 -artifact_prefix="$findings/" "$work" "fuzz/corpus/$t" $(extra "$t") >"$log" 2>&1 ||
     status=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  corpus=$(find "$work" "fuzz/corpus/$t" -type f | wc -l)
+  # shellcheck disable=SC2046
+  corpus=$(find "$work" "fuzz/corpus/$t" $(extra "$t") -type f | wc -l)
   found=$(find "$findings" -type f | wc -l)
   echo "fuzz: $t: ${execs:-?} execs in $seconds s (${rate:-?}/s), corpus $corpus inputs," \
        "status $status, findings in $findings: $found"

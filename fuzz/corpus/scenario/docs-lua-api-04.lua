@@ -1,2 +1,0 @@
-local storms = require "storms"
-hyetograph(storms.drizzle{ intensity = 0.3 })

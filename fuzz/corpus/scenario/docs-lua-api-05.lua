@@ -1,2 +1,0 @@
-rain(2)
-at(30, function() rain(0) end)

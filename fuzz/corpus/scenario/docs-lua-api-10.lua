@@ -1,1 +1,0 @@
-when(function() return state.moving > 100 end, function() pause() end)

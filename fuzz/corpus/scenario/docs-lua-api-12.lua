@@ -1,2 +1,0 @@
-local peak = 0
-on_step(function() peak = math.max(peak, state.kinetic_energy) end)

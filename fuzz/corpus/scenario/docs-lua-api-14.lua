@@ -1,8 +1,0 @@
-lesson(function()
-  wait_until(20)
-  rain(0)
-  say("rain stopped")
-  local ev = wait_event()
-  say("avalanche %d started at t = %.1f", ev.id, ev.trigger_time)
-  pause()
-end)

@@ -1,1 +1,0 @@
-when(function() return state.events >= 3 end, function() say("three avalanches"); stop() end)
