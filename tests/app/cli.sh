@@ -4,22 +4,7 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-expect() {  # expect STATUS PATTERN -- command...
-  local want=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$@" 2>&1 </dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
-    echo "FAIL: $* -> status $status (want $want), output:"; echo "$out" | head -5
-    failures=$((failures + 1))
-  else
-    echo "ok: $* -> $status"
-    passes=$((passes + 1))
-  fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 cd "$work"
 expect 0 "rainslide" -- "$bin" --version
 expect 0 "Subcommands" -- "$bin" --help

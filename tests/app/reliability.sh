@@ -5,25 +5,7 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-expect() {  # expect STATUS PATTERN -- command...
-  local want=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$@" 2>&1 </dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
-    fail "$* -> status $status (want $want), output:"; echo "$out" | head -5
-  else
-    echo "ok: $* -> $status"
-    passes=$((passes + 1))
-  fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 # Starts a run in the background (pid in $run_pid) and waits until its folder has rows.
 start_run() {  # start_run OUT LOG args...
   local out=$1 log=$2

@@ -6,20 +6,7 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-expect() {  # expect STATUS PATTERN -- command...
-  local want=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$@" 2>&1 </dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
-    echo "FAIL: $* -> status $status (want $want), output:"; echo "$out" | head -5
-    failures=$((failures + 1))
-  else
-    echo "ok: $* -> $status"
-  fi
-}
+. "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 same_data() {  # same_data DIR1 DIR2: the data files equal byte for byte, run.json but wall time
   local f
   for f in timeseries.csv events.csv triggers.csv particles.csv frames.xyz; do

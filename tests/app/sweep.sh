@@ -5,28 +5,8 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$(dirname "${BASH_SOURCE[0]}")/expect.sh"
 cd "$work"
-failures=0
-passes=0
-check() {  # check DESCRIPTION -- test command...
-  local what=$1
-  shift 2
-  if "$@"; then echo "ok: $what"; passes=$((passes + 1)); else echo "FAIL: $what"; failures=$((failures + 1)); fi
-}
-expect() {  # expect STATUS PATTERN -- command...
-  local want=$1 pattern=$2
-  shift 3
-  local out status
-  out=$("$@" 2>&1 </dev/null)
-  status=$?
-  if [ "$status" -ne "$want" ] || ! grep -q -- "$pattern" <<<"$out"; then
-    echo "FAIL: $* -> status $status (want $want), output:"; echo "$out" | head -8
-    failures=$((failures + 1))
-  else
-    echo "ok: $* -> $status"
-    passes=$((passes + 1))
-  fi
-}
 # sweep.csv without its wall-time column (the last): what must not depend on how points ran.
 table() { cut -d, -f1-16 "$1"; }
 small=(--set grid_nx=4 --set grid_ny=4 --until 3)
