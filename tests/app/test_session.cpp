@@ -6,7 +6,7 @@
 #include <functional>
 #include <sstream>
 
-#include "app/folder_compare.hpp"
+#include "app/app_test_support.hpp"
 #include "app/runner.hpp"
 #include "app/session.hpp"
 #include "app/snapshot.hpp"
@@ -50,15 +50,9 @@ std::filesystem::path write_scenario(const std::filesystem::path& dir) {
 }
 
 app::RunOptions options(const std::filesystem::path& scenario, const std::filesystem::path& out) {
-  app::RunOptions o;
-  o.scenario = scenario.string();
-  o.out_dir = out;
-  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  app::RunOptions o = testing::small_slope_options(scenario, out);
   o.quiet_stride = 3;
   o.frame_interval = 2;
-  o.overrides = {{"grid_nx", "8"},        {"grid_ny", "8"},         {"slope_length", "20"},
-                 {"slope_width", "8"},    {"rain_rate", "0.2"},     {"slope_angle", "34"},
-                 {"friction_spread", "0.3"}, {"infiltration_lag", "0"}};
   return o;
 }
 

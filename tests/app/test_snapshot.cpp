@@ -5,7 +5,7 @@
 #include <functional>
 #include <sstream>
 
-#include "app/folder_compare.hpp"
+#include "app/app_test_support.hpp"
 #include "app/runner.hpp"
 #include "app/snapshot.hpp"
 
@@ -44,15 +44,7 @@ end)
 )";
 
 app::RunOptions options(const std::filesystem::path& script, const std::filesystem::path& out) {
-  app::RunOptions o;
-  o.scenario = script.string();
-  o.out_dir = out;
-  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
-  o.quiet_stride = 1;
-  o.overrides = {{"grid_nx", "8"},        {"grid_ny", "8"},         {"slope_length", "20"},
-                 {"slope_width", "8"},    {"rain_rate", "0.2"},     {"slope_angle", "34"},
-                 {"friction_spread", "0.3"}, {"infiltration_lag", "0"}};
-  return o;
+  return testing::small_slope_options(script, out);
 }
 
 std::filesystem::path write_scenario(const std::filesystem::path& dir) {

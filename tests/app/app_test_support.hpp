@@ -1,4 +1,5 @@
-// Run folders compared file by file: what "byte-identical outputs" means in the app tests.
+// The app tests' shared pieces: a small slope's run options, and run folders compared file by
+// file (what "byte-identical outputs" means there).
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -8,7 +9,24 @@
 #include <sstream>
 #include <string>
 
+#include "app/runner.hpp"
+
 namespace rainslide::testing {
+
+// A scenario on an 8 x 8 slope that fails within a few time units (events come fast), every
+// row written (quiet_stride 1).
+inline app::RunOptions small_slope_options(const std::filesystem::path& scenario,
+                                           const std::filesystem::path& out) {
+  app::RunOptions o;
+  o.scenario = scenario.string();
+  o.out_dir = out;
+  o.lua_dir = std::filesystem::path(RAINSLIDE_SOURCE_DIR) / "lua";
+  o.quiet_stride = 1;
+  o.overrides = {{"grid_nx", "8"},        {"grid_ny", "8"},      {"slope_length", "20"},
+                 {"slope_width", "8"},    {"rain_rate", "0.2"},  {"slope_angle", "34"},
+                 {"friction_spread", "0.3"}, {"infiltration_lag", "0"}};
+  return o;
+}
 
 // A fresh, empty folder under the temporary directory (its numbered siblings DIR.2 ... too).
 inline std::filesystem::path fresh_dir(const std::string& prefix, const std::string& name) {
