@@ -30,6 +30,7 @@
 #include "engine/param_table.hpp"
 #include "engine/params.hpp"
 #include "export/folder_lock.hpp"
+#include "export/json_integer.hpp"
 #include "export/run_folder.hpp"
 #include "export/run_writer.hpp"
 #include "script/scenario.hpp"
@@ -116,24 +117,27 @@ Json plan_json(const SweepPlan& plan) {
 SweepPlan plan_from_json(const Json& j, const std::filesystem::path& file) {
   SweepPlan plan;
   try {
-    if (j.at("schema").get<int>() != 1)
-      throw std::invalid_argument(file.string() + ": sweep plan schema " +
-                                  std::to_string(j.at("schema").get<int>()) + ", this build reads 1");
+    const auto schema = exporter::json_integer<int>(j.at("schema"));
+    if (schema != 1)
+      throw std::invalid_argument(file.string() + ": sweep plan schema " + std::to_string(schema) +
+                                  ", this build reads 1");
     plan.scenario = j.at("scenario").get<std::string>();
     plan.until = j.at("until").get<double>();
     plan.sets = j.at("sets").get<std::vector<std::string>>();
     plan.reading = j.at("reading").get<std::string>();
     plan.sweep_file = j.value("sweep_file", std::string());
     for (const auto& a : j.at("vary")) plan.axes.push_back({a.at("name"), a.at("values")});
-    plan.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+    for (const auto& s : j.at("seeds")) plan.seeds.push_back(exporter::json_integer<std::uint64_t>(s));
     for (const auto& p : j.at("points")) {
       SweepPoint point;
       point.name = p.at("name").get<std::string>();
-      point.seed = p.at("seed").get<std::uint64_t>();
+      point.seed = exporter::json_integer<std::uint64_t>(p.at("seed"));
       for (const auto& a : plan.axes) point.values.emplace_back(a.name, p.at("values").at(a.name).get<std::string>());
       plan.points.push_back(std::move(point));
     }
   } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(file.string() + ": not a sweep plan (" + e.what() + ")");
+  } catch (const std::runtime_error& e) {  // json_integer: a seed or schema out of range
     throw std::invalid_argument(file.string() + ": not a sweep plan (" + e.what() + ")");
   }
   return plan;

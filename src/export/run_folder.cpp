@@ -6,8 +6,10 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <type_traits>
 
 #include "export/csv_table.hpp"
+#include "export/json_integer.hpp"
 #include "export/run_schema.hpp"
 
 namespace rainslide::exporter {
@@ -203,8 +205,12 @@ RunInfo read_run_json(const fs::path& file) {
   const auto field = [&](const char* name, auto& out) {
     if (!j.contains(name)) return;  // older writers may omit some fields
     try {
-      j.at(name).get_to(out);
-    } catch (const nlohmann::json::exception& e) {
+      using T = std::decay_t<decltype(out)>;
+      if constexpr (std::is_integral_v<T>)
+        out = json_integer<T>(j.at(name));
+      else
+        j.at(name).get_to(out);
+    } catch (const std::exception& e) {  // nlohmann's type errors and json_integer's range
       throw std::runtime_error(file.string() + ": field '" + name + "': " + e.what());
     }
   };

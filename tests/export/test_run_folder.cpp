@@ -181,3 +181,30 @@ TEST_CASE("a run.json number past a double is an error naming the file, not a cr
   CHECK_THROWS_WITH(exporter::read_run_folder(dir),
                     Catch::Contains("run.json: ") && Catch::Contains("number overflow"));
 }
+
+TEST_CASE("a run.json integer field holding a float, a negative or a huge number is refused by name",
+          "[export][reader]") {
+  // Found by fuzzing: "seed": 7.77778e+117 reached nlohmann's get<unsigned long>(), a float to
+  // integer conversion out of range (undefined behaviour, caught by UBSan).
+  const auto dir = test::scratch_dir("reader-json-integer");
+  test::write_run_folder(dir);
+  const std::pair<const char*, const char*> cases[] = {
+      {"{\"seed\": 7.77778e+117}", "field 'seed': expected an integer in [0, 18446744073709551615], not 7.77778e+117"},
+      {"{\"seed\": -1}", "field 'seed': expected an integer"},
+      {"{\"seed\": 2.5}", "field 'seed': expected an integer"},
+      {"{\"steps\": 1e300}", "field 'steps': expected an integer in [-9223372036854775808, 9223372036854775807]"},
+      {"{\"steps\": 18446744073709551615}", "field 'steps': expected an integer"},
+  };
+  for (const auto& [json, message] : cases) {
+    INFO(json);
+    test::write_text(dir / "run.json", std::string(json) + "\n");
+    CHECK_THROWS_WITH(exporter::read_run_folder(dir),
+                      Catch::Contains("run.json: ") && Catch::Contains(message));
+  }
+  // The largest seed there is still reads.
+  test::write_text(dir / "run.json", "{\"seed\": 18446744073709551615, \"steps\": -3}\n");
+  const auto run = exporter::read_run_folder(dir);
+  REQUIRE(run.info);
+  CHECK(run.info->seed == 18446744073709551615ULL);
+  CHECK(run.info->steps == -3);
+}
