@@ -1,10 +1,12 @@
-// Engine benchmark: particle-steps per second and bytes per particle, single thread.
-//   bench CASE N STEPS     CASE: sliding (everything slides), sim1 (Table 1 as it runs),
+// Engine benchmark: particle-steps per second and bytes per particle.
+//   bench CASE N STEPS [THREADS]
+//                          CASE: sliding (everything slides), sim1 (Table 1 as it runs),
 //                          gas (2D WCA Lennard-Jones gas, for comparison with MD codes),
 //                          stream (the memory ceiling: a STREAM triad over 288 bytes per
 //                          particle, the footprint of the gas at N)
+//                          THREADS: the step's threads (default 1; 0: the engine's choice)
 // Prints one line per run: case N steps seconds particle_steps_per_s substeps bytes_per_particle
-// (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass)
+// threads (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,7 +51,7 @@ engine::Params square_grid(int n, double box_factor,
 }
 
 // Everything triggers at the first step and keeps sliding in a periodic box (nothing leaves).
-engine::Simulation make_sliding(int n) {
+engine::Simulation make_sliding(int n, int threads) {
   engine::Params p = square_grid(n, 1);
   p.downslope = engine::DownslopeBoundary::kPeriodic;
   p.lateral = engine::LateralBoundary::kPeriodic;
@@ -59,30 +61,37 @@ engine::Simulation make_sliding(int n) {
   p.cohesion = p.cohesion_noise = 0;
   p.friction_spread = 0;
   p.velocity_threshold = 0;
+  p.threads = threads;
   return engine::Simulation(p);
 }
 
 // Table 1's Simulation 1 as it runs by default; the runout zone starts 1.2 grid lengths down.
-engine::Simulation make_sim1(int n) {
+engine::Simulation make_sim1(int n, int threads) {
   engine::Params p = square_grid(n, 2, engine::kDefaultReading);
   p.toe = 1.2 * p.grid_nx;
+  p.threads = threads;
   return engine::Simulation(p);
 }
 
 // Table 1's Simulation 1 under the paper's literal reading (Eq. 5 unbounded, eps = 1e-3).
-engine::Simulation make_sim1_paper(int n) { return engine::Simulation(square_grid(n, 2, "paper")); }
+engine::Simulation make_sim1_paper(int n, int threads) {
+  engine::Params p = square_grid(n, 2, "paper");
+  p.threads = threads;
+  return engine::Simulation(p);
+}
 
 // Quiet steps only: rain on a slope that cannot move (cohesion far above any weight), so each
 // step is the one pass over the particles: the water, the strength, Eq. 2.
-engine::Simulation make_quiet(int n, std::string_view reading) {
+engine::Simulation make_quiet(int n, std::string_view reading, int threads) {
   engine::Params p = square_grid(n, 2, reading);
   p.toe = -1;
   p.cohesion = 1e9;
+  p.threads = threads;
   return engine::Simulation(p);
 }
 
 // WCA gas: sigma 2^(-1/6), cutoff 1, mass 1, eps 1, lattice spacing 1, periodic, T = 1, dt 0.01.
-engine::Simulation make_gas(int n) {
+engine::Simulation make_gas(int n, int threads) {
   engine::Params p = square_grid(n, 1);
   p.downslope = engine::DownslopeBoundary::kPeriodic;
   p.lateral = engine::LateralBoundary::kPeriodic;
@@ -99,6 +108,7 @@ engine::Simulation make_gas(int n) {
   p.cutoff = 1;
   p.dt = 0.01;
   p.max_displacement = 1e9;  // fixed dt, as MD codes run it
+  p.threads = threads;
   const int count = p.grid_nx * p.grid_ny;
   engine::Particles particles;
   particles.resize(count);
@@ -140,14 +150,20 @@ int stream(int n, long steps) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream N STEPS\n",
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr,
+                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream N STEPS [THREADS]\n",
                  argv[0]);
     return 2;
   }
   const std::string which = argv[1];
   const int n = std::atoi(argv[2]);
   const long steps = std::atol(argv[3]);
+  const int threads = argc == 5 ? std::atoi(argv[4]) : 1;
+  if (threads < 0 || threads > engine::kMaxThreads) {
+    std::fprintf(stderr, "bench: THREADS must be in [0, %d]\n", engine::kMaxThreads);
+    return 2;
+  }
   const std::vector<std::string> cases = {"sliding", "sim1", "sim1_paper", "quiet",
                                            "quiet_paper", "gas", "stream"};
   if (n < 1 || steps < 1 || std::find(cases.begin(), cases.end(), which) == cases.end()) {
@@ -157,12 +173,12 @@ int main(int argc, char** argv) {
   }
   if (which == "stream") return stream(n, steps);
   const long before = resident_kib();
-  engine::Simulation sim = which == "sliding"       ? make_sliding(n)
-                           : which == "sim1"        ? make_sim1(n)
-                           : which == "sim1_paper"  ? make_sim1_paper(n)
-                           : which == "quiet"       ? make_quiet(n, engine::kDefaultReading)
-                           : which == "quiet_paper" ? make_quiet(n, "paper")
-                                                    : make_gas(n);
+  engine::Simulation sim = which == "sliding"       ? make_sliding(n, threads)
+                           : which == "sim1"        ? make_sim1(n, threads)
+                           : which == "sim1_paper"  ? make_sim1_paper(n, threads)
+                           : which == "quiet"       ? make_quiet(n, engine::kDefaultReading, threads)
+                           : which == "quiet_paper" ? make_quiet(n, "paper", threads)
+                                                    : make_gas(n, threads);
   sim.step();  // first step allocates the scratch buffers
   const long after = resident_kib();
   long substeps = 0;
@@ -173,8 +189,8 @@ int main(int argc, char** argv) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double particles = sim.particles().size();
-  std::printf("%s %d %ld %.4f %.4g %ld %.0f\n", which.c_str(), sim.particles().size(), steps, seconds,
-              particles * static_cast<double>(steps) / seconds, substeps,
-              static_cast<double>(after - before) * 1024 / particles);
+  std::printf("%s %d %ld %.4f %.4g %ld %.0f %d\n", which.c_str(), sim.particles().size(), steps,
+              seconds, particles * static_cast<double>(steps) / seconds, substeps,
+              static_cast<double>(after - before) * 1024 / particles, sim.threads());
   return 0;
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every benchmark case several times and prints the median line of each (one run, one table).
 #   bash bench/run.sh [BENCH_BINARY] [REPEATS] [BASELINE_BENCH_BINARY]
+# Without a baseline it also prints the thread scaling of the large cases (1..nproc threads).
 # With a baseline (e.g. the bench of an older commit) the two alternate run by run, and each case
 # also prints the baseline's median and the ratio of the medians: noise on a shared machine then
 # hits both alike.
@@ -45,6 +46,38 @@ if [ -z "$baseline" ]; then
   for n in 2500 250000; do
     for _ in $(seq "$repeats"); do "$bench" stream "$n" 20; done | sort -k5 -g | tail -1
   done
+fi
+# Thread scaling (our build only): each case on 1..cores threads, alternated run by run with the
+# one-thread run, and the ratio of the medians to it.
+scale_case() {  # case N steps
+  local cores one
+  cores=$(nproc)
+  one=$(mktemp)
+  declare -A many
+  for t in $(seq 2 "$cores"); do many[$t]=$(mktemp); done
+  for _ in $(seq "$repeats"); do
+    "$bench" "$@" 1 >>"$one"
+    for t in $(seq 2 "$cores"); do "$bench" "$@" "$t" >>"${many[$t]}"; done
+  done
+  local base
+  base=$(median <"$one")
+  echo "$base"
+  for t in $(seq 2 "$cores"); do
+    local line
+    line=$(median <"${many[$t]}")
+    echo "$line"
+    awk -v a="$(echo "$line" | awk '{ print $5 }')" -v b="$(echo "$base" | awk '{ print $5 }')" \
+      -v t="$t" 'BEGIN { printf "  %d threads / 1 thread: %.2f\n", t, a / b }'
+    rm -f "${many[$t]}"
+  done
+  rm -f "$one"
+}
+if [ -z "$baseline" ]; then
+  echo "# thread scaling: case N steps seconds particle_steps_per_s substeps bytes_per_particle threads"
+  scale_case gas 25000 400
+  scale_case gas 250000 40
+  scale_case sliding 250000 40
+  scale_case sim1 250000 3000
 fi
 # The headless app end to end: Sim 1 to t = 3000 on the rain clock, outputs included.
 app=${bench%/bench/bench}/src/app/rainslide

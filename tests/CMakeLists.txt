@@ -31,6 +31,12 @@ add_test(NAME "app: sweeps (local, resume, GNU Parallel, Slurm, collect)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/sweep.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: signals, say() floods and the budget (issue 13)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reliability.sh" $<TARGET_FILE:rainslide>)
+if(RAINSLIDE_SANITIZE)
+  set(rainslide_threads_args --short)
+endif()
+add_test(NAME "app: 1-4 threads give the same bytes; Sim 1's golden hash"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/threads.sh" $<TARGET_FILE:rainslide>
+                 ${rainslide_threads_args})
 add_test(NAME "app: sessions and snapshot files" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/resume.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: live view end-to-end (tmux)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>

@@ -100,6 +100,13 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
       ->check(CLI::IsMember(engine::reading_names()));
   app.add_option("--set", sets, "set a parameter before the start: --set slope_angle=40 (repeatable)")
       ->type_name("KEY=VALUE");
+  app.add_option_function<int>(
+         "--threads",
+         [&sets](int threads) { sets.push_back("threads=" + std::to_string(threads)); },
+         "threads of the step (default 0: every core from 20000 particles up, one below); "
+         "every count gives the same results")
+      ->type_name("INT")
+      ->check(CLI::Range(0, engine::kMaxThreads));
   app.add_option("--frames", run.frame_interval,
                  "write extended-XYZ frames to frames.xyz every this much rain time")
       ->check(finite_positive());

@@ -39,7 +39,17 @@ Real PairPotential::stiffness(Real r) const {
   return 4 * epsilon * (6 * s * s - 2 * s) / (r * r);  // f = 4 eps (2 s^2 - s) / R
 }
 
-void CellList::build(const Particles& particles, const Domain& domain, Real cutoff) {
+std::size_t CellList::heap_bytes() const {
+  std::size_t bytes = engine::heap_bytes_of(cell_start_, order_, position_, force_, cell_of_, fill_,
+                                            position_built_) +
+                      strips_.size() * sizeof(Strip);
+  for (const Strip& s : strips_)
+    bytes += engine::heap_bytes_of(s.inner.a, s.inner.b, s.outgoing.a, s.outgoing.b, s.wrapped.a,
+                                   s.wrapped.b);
+  return bytes;
+}
+
+void CellList::build(const Particles& particles, const Domain& domain, Real cutoff, int strips) {
   ncx_ = std::max(1, static_cast<int>(std::floor(domain.length / cutoff)));
   ncy_ = std::max(1, static_cast<int>(std::floor(domain.width / cutoff)));
   cell_x_ = domain.length / ncx_;
@@ -73,12 +83,14 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   }
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(static_cast<std::size_t>(active));
-  // Two sentinels after the particles, far apart and far away: the padding pairs of the list.
-  const std::size_t slots = 2 * (order_.size() + 2);
-  position_.assign(slots, 0);
-  position_[2 * order_.size()] = -kSentinelDistance;
-  position_[2 * order_.size() + 2] = kSentinelDistance;
-  force_.assign(slots, 0);
+  cut_strips(strips);
+  // Four sentinels per strip after the particles, far apart and far away: the ends of the
+  // padding pairs of its inner and outgoing lists.
+  const std::size_t sentinels = 4 * strips_.size();
+  position_.assign(2 * (order_.size() + sentinels), 0);
+  for (std::size_t k = 0; k < sentinels; ++k)
+    position_[2 * (order_.size() + k)] = k % 2 == 0 ? -kSentinelDistance : kSentinelDistance;
+  force_.assign(position_.size(), 0);
   fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
   int* fill = fill_.data();
   int* order = order_.data();
@@ -93,38 +105,73 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   }
 }
 
+// Columns into about `strips` strips of equal particle counts (fewer when columns are few or
+// empty); the bits do not depend on where the cuts fall.
+void CellList::cut_strips(int strips) {
+  strips = std::clamp(strips, 1, ncx_);
+  const auto column_start = [&](int cx) {
+    return cell_start_[static_cast<std::size_t>(cx) * static_cast<std::size_t>(ncy_)];
+  };
+  const auto active = static_cast<std::int64_t>(order_.size());
+  std::vector<int> firsts{0};
+  for (int s = 1, cx = 0; s < strips; ++s) {
+    const std::int64_t target = active * s / strips;
+    while (cx < ncx_ && column_start(cx) < target) ++cx;
+    if (cx > firsts.back() && cx < ncx_) firsts.push_back(cx);
+  }
+  strips_.resize(firsts.size());
+  for (std::size_t s = 0; s < firsts.size(); ++s) {
+    Strip& strip = strips_[s];
+    strip.first_column = firsts[s];
+    strip.end_column = s + 1 < firsts.size() ? firsts[s + 1] : ncx_;
+    strip.begin = column_start(strip.first_column);
+    strip.end = column_start(strip.end_column);
+  }
+}
+
 // Verlet list (Verlet 1967) over the cell list: every pair closer than cutoff + skin, found
 // with the half shell of Fig. 2b, kept until some particle has moved half a skin. Pairs seen
 // across a periodic edge go to a list of their own, so the loop over all the others needs no
-// minimum image (see gather_if_valid for why that stays true while the list is kept).
-void CellList::make_pairs(const Domain& domain, Real reach) {
+// minimum image (see gather_if_valid for why that stays true while the list is kept). One
+// strip's pairs; strips are independent of each other.
+void CellList::make_pairs(Strip& strip, int index, const Domain& domain, Real reach) {
   // (0, 1) first: away from the edges it follows the cell itself in memory, and (1, -1),
   // (1, 0), (1, 1) follow each other, so most cells scan two contiguous runs, not five.
   constexpr int kShell[4][2] = {{0, 1}, {1, -1}, {1, 0}, {1, 1}};
   const Real reach2 = reach * reach;
   const int ncx = ncx_, ncy = ncy_;  // locals: the int stores below could alias the members
   const int n = static_cast<int>(order_.size());
-  // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
-  direct_.make_room(static_cast<std::size_t>(4 * n));
+  const int last_column = strip.end_column - 1;
+  // The next column belongs to the next strip (not for the last strip: beyond it there is
+  // only the periodic edge, whose pairs are wrapped).
+  const bool has_next_strip = strip.end_column < ncx;
+  PairBuffer& inner = strip.inner;
+  PairBuffer& outgoing = strip.outgoing;
+  PairBuffer& wrapped = strip.wrapped;
+  inner.make_room(static_cast<std::size_t>(4 * (strip.end - strip.begin)));
   const Real* position = position_.data();
   const int* cell_start = cell_start_.data();
-  std::size_t count = 0, wrapped_count = 0;
+  std::size_t count = 0, out_count = 0, wrapped_count = 0;
+  // Flat pairs (a, b) in gathered indices (stored doubled, see PairList), grouped by a.
+  enum Target { kInner, kOutgoing, kWrapped };
   struct Run {  // candidates b in [begin, end), seen across the edges shifted by (x, y)
     int begin, end;
     Real shift_x, shift_y;
+    Target target;
   };
-  for (int cx = 0; cx < ncx; ++cx) {
+  for (int cx = strip.first_column; cx < strip.end_column; ++cx) {
+    const Target next_column = cx == last_column && has_next_strip ? kOutgoing : kInner;
     for (int cy = 0; cy < ncy; ++cy) {
       const int c = cx * ncy + cy;
       const int begin = cell_start[c], end = cell_start[c + 1];
       if (begin == end) continue;
       Run runs[5];  // not value-initialised: this runs once per cell
-      runs[0] = {begin, end, 0, 0};  // the cell itself: b > a there
+      runs[0] = {begin, end, 0, 0, kInner};  // the cell itself: b > a there
       int run_count = 1;
       const bool interior = cy > 0 && cy + 1 < ncy && cx + 1 < ncx;
       if (interior) {  // the common case: the two contiguous runs, directly
         runs[0].end = cell_start[c + 2];
-        runs[1] = {cell_start[c + ncy - 1], cell_start[c + ncy + 2], 0, 0};
+        runs[1] = {cell_start[c + ncy - 1], cell_start[c + ncy + 2], 0, 0, next_column};
         run_count = 2;
       }
       for (const auto& offset : kShell) {
@@ -141,27 +188,29 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
           shift_y = ny < 0 ? -domain.width : domain.width;
           ny = ny < 0 ? ny + ncy : ny - ncy;
         }
+        const Target target = shift_x != 0 || shift_y != 0 ? kWrapped
+                              : offset[0] == 1            ? next_column
+                                                          : kInner;
         const int d = nx * ncy + ny;
         Run& last = runs[run_count - 1];
-        if (cell_start[d] == last.end && shift_x == last.shift_x && shift_y == last.shift_y)
+        if (cell_start[d] == last.end && shift_x == last.shift_x && shift_y == last.shift_y &&
+            target == last.target)
           last.end = cell_start[d + 1];
         else
-          runs[run_count++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y};
+          runs[run_count++] = {cell_start[d], cell_start[d + 1], shift_x, shift_y, target};
       }
-      std::size_t candidates = 0, wrapped_candidates = 0;
-      for (int k = 0; k < run_count; ++k) {
-        const auto size = static_cast<std::size_t>(runs[k].end - runs[k].begin);
-        (runs[k].shift_x == 0 && runs[k].shift_y == 0 ? candidates : wrapped_candidates) += size;
-      }
+      std::size_t candidates[3] = {0, 0, 0};
+      for (int k = 0; k < run_count; ++k)
+        candidates[runs[k].target] += static_cast<std::size_t>(runs[k].end - runs[k].begin);
       // Room for every candidate of this cell (and the a-fill's overhang), so the loops below
       // write without checks.
       const auto particles = static_cast<std::size_t>(end - begin);
-      direct_.make_room(count + particles * candidates + kFillWidth + kPairBlock);
-      wrapped_.make_room(wrapped_count + particles * wrapped_candidates + kPairBlock);
-      int* out_a = direct_.a.data();
-      int* out_b = direct_.b.data();
-      int* wrapped_a = wrapped_.a.data();
-      int* wrapped_b = wrapped_.b.data();
+      inner.make_room(count + particles * candidates[kInner] + kFillWidth + kPairBlock);
+      outgoing.make_room(out_count + particles * candidates[kOutgoing] + kFillWidth + kPairBlock);
+      wrapped.make_room(wrapped_count + particles * candidates[kWrapped] + kPairBlock);
+      int* out_a[3] = {inner.a.data(), outgoing.a.data(), wrapped.a.data()};
+      int* out_b[3] = {inner.b.data(), outgoing.b.data(), wrapped.b.data()};
+      std::size_t* counts[3] = {&count, &out_count, &wrapped_count};
       // Branch-free compaction: write every candidate b of [from, to), keep those within
       // reach; returns the new count of out.
       const auto scan = [&](int* out, std::size_t at, int from, int to, Real sx, Real sy)
@@ -175,31 +224,33 @@ void CellList::make_pairs(const Domain& domain, Real reach) {
       };
       for (int a = begin; a < end; ++a) {
         const Real xa = position[2 * a], ya = position[2 * a + 1];
-        const std::size_t first = count, wrapped_first = wrapped_count;
+        const std::size_t first = count, out_first = out_count, wrapped_first = wrapped_count;
         if (interior) {  // two direct runs
-          count = scan(out_b, count, a + 1, runs[0].end, -xa, -ya);
-          count = scan(out_b, count, runs[1].begin, runs[1].end, -xa, -ya);
+          count = scan(out_b[kInner], count, a + 1, runs[0].end, -xa, -ya);
+          std::size_t& next = *counts[next_column];
+          next = scan(out_b[next_column], next, runs[1].begin, runs[1].end, -xa, -ya);
         } else {
           for (int k = 0; k < run_count; ++k) {
             const Run& run = runs[k];
             const int from = k == 0 ? a + 1 : run.begin;
-            const Real sx = run.shift_x - xa, sy = run.shift_y - ya;
-            if (run.shift_x == 0 && run.shift_y == 0)
-              count = scan(out_b, count, from, run.end, sx, sy);
-            else
-              wrapped_count = scan(wrapped_b, wrapped_count, from, run.end, sx, sy);
+            std::size_t& at = *counts[run.target];
+            at = scan(out_b[run.target], at, from, run.end, run.shift_x - xa, run.shift_y - ya);
           }
-          for (std::size_t q = wrapped_first; q < wrapped_count; ++q) wrapped_a[q] = 2 * a;
+          for (std::size_t q = wrapped_first; q < wrapped_count; ++q) out_a[kWrapped][q] = 2 * a;
         }
         // The a of those pairs: a fixed-width fill (one store per candidate less, and no loop
         // exit to mispredict), the rare longer run finished one by one.
-        std::fill_n(out_a + first, kFillWidth, 2 * a);
-        for (std::size_t q = first + kFillWidth; q < count; ++q) out_a[q] = 2 * a;
+        std::fill_n(out_a[kInner] + first, kFillWidth, 2 * a);
+        for (std::size_t q = first + kFillWidth; q < count; ++q) out_a[kInner][q] = 2 * a;
+        if (next_column == kOutgoing)
+          for (std::size_t q = out_first; q < out_count; ++q) out_a[kOutgoing][q] = 2 * a;
       }
     }
   }
-  direct_.finish(count, n);
-  wrapped_.finish(wrapped_count, n);
+  const int sentinel = n + 4 * index;
+  inner.finish(count, sentinel);
+  outgoing.finish(out_count, sentinel + 2);
+  wrapped.finish(wrapped_count, sentinel);
 }
 
 void CellList::PairBuffer::make_room(std::size_t size) {
@@ -209,27 +260,23 @@ void CellList::PairBuffer::make_room(std::size_t size) {
   b.resize(grown);
 }
 
-// Pads to whole blocks with the sentinel pair (the two slots after the n particles).
-void CellList::PairBuffer::finish(std::size_t pairs, int n) {
+// Pads to whole blocks with a pair of sentinels (slots after the n particles).
+void CellList::PairBuffer::finish(std::size_t pairs, int sentinel) {
   make_room(pairs + kPairBlock);
   while (pairs % kPairBlock != 0) {
-    a[pairs] = 2 * n;
-    b[pairs] = 2 * (n + 1);
+    a[pairs] = 2 * sentinel;
+    b[pairs] = 2 * (sentinel + 1);
     ++pairs;
   }
   count = pairs;
 }
 
-// Gathers the positions in list order and says whether the list still holds: same set of
-// particles, same geometry, nobody moved more than half a skin since it was built.
-bool CellList::gather_if_valid(const Particles& particles, const Domain& domain, Real cutoff) {
-  if (order_.empty() || cutoff != cutoff_ || domain.length != domain_.length ||
-      domain.width != domain_.width || domain.periodic_x != domain_.periodic_x ||
-      domain.periodic_y != domain_.periodic_y)
-    return false;
+// Gathers the positions of gathered indices [from, to) and says whether the list still holds
+// for them: nobody there left or moved more than half a skin since it was built.
+bool CellList::gather_range(const Particles& particles, const Domain& domain, std::size_t from,
+                            std::size_t to) {
   const Real limit2 = 0.25 * skin_ * skin_;
   // Raw pointers in locals: the stores could otherwise alias the vectors' own fields.
-  const std::size_t n = order_.size();
   const int* order = order_.data();
   const ParticleStatus* status = particles.status.data();
   const Real* px = particles.x.data();
@@ -240,7 +287,7 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
   const bool periodic_x = domain.periodic_x, periodic_y = domain.periodic_y;
   const Real length = domain.length, width = domain.width;
   const Real half_length = length / 2, half_width = width / 2;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = from; k < to; ++k) {
     const int i = order[k];
     if (status[i] == ParticleStatus::kLeft) return false;
     Real x = px[i], y = py[i];
@@ -265,35 +312,90 @@ bool CellList::gather_if_valid(const Particles& particles, const Domain& domain,
   return true;
 }
 
+// Gathers the positions in list order and says whether the list still holds: same set of
+// particles, same geometry, nobody moved more than half a skin since it was built.
+bool CellList::gather_if_valid(const Particles& particles, const Domain& domain, Real cutoff,
+                               Workers* workers) {
+  if (order_.empty() || cutoff != cutoff_ || domain.length != domain_.length ||
+      domain.width != domain_.width || domain.periodic_x != domain_.periodic_x ||
+      domain.periodic_y != domain_.periodic_y)
+    return false;
+  if (workers == nullptr || strips_.size() == 1)
+    return gather_range(particles, domain, 0, order_.size());
+  std::vector<char> valid(strips_.size(), 0);
+  workers->run(static_cast<int>(strips_.size()), [&](int s) {
+    const Strip& strip = strips_[static_cast<std::size_t>(s)];
+    valid[static_cast<std::size_t>(s)] = gather_range(
+        particles, domain, static_cast<std::size_t>(strip.begin), static_cast<std::size_t>(strip.end));
+  });
+  return std::all_of(valid.begin(), valid.end(), [](char v) { return v != 0; });
+}
+
+// Strip `index`'s pair forces into its own particles (see the class comment): the previous
+// strip's outgoing pairs on their b side, its inner pairs, its outgoing pairs on their a side.
+Real CellList::add_strip_forces(int index, const PairPotential& potential, const Domain& open) {
+  const auto s = static_cast<std::size_t>(index);
+  const Strip& strip = strips_[s];
+  Real* force = force_.data();
+  const Real* position = position_.data();
+  Real closest = std::numeric_limits<Real>::infinity();
+  if (index > 0)
+    closest = accumulate_pair_forces(potential, open, strips_[s - 1].outgoing.list(), position,
+                                     force, simd_path_, PairSides::kOnlyB);
+  closest = std::min(closest, accumulate_pair_forces(potential, open, strip.inner.list(), position,
+                                                     force, simd_path_, PairSides::kBoth));
+  if (strip.outgoing.count > 0)
+    closest = std::min(closest, accumulate_pair_forces(potential, open, strip.outgoing.list(),
+                                                       position, force, simd_path_,
+                                                       PairSides::kOnlyA));
+  return closest;
+}
+
 Real CellList::compute_forces(Particles& particles, const PairPotential& potential,
-                              const Domain& domain, bool want_energy) {
-  if (!gather_if_valid(particles, domain, potential.cutoff)) {
+                              const Domain& domain, bool want_energy, Workers* workers) {
+  // The energy is summed over the one-strip list; four strips per thread balance the load.
+  const int strips = workers == nullptr || want_energy ? 1 : 4 * workers->threads();
+  if (strips != requested_strips_ || !gather_if_valid(particles, domain, potential.cutoff, workers)) {
+    requested_strips_ = strips;
     // The skin must leave three cells per periodic direction for the half shell.
     skin_ = 0.3 * potential.cutoff;
     const Real reach = potential.cutoff + skin_;
     if ((domain.periodic_x && domain.length < 3 * reach) ||
         (domain.periodic_y && domain.width < 3 * reach))
       skin_ = 0;
-    build(particles, domain, potential.cutoff + skin_);
-    make_pairs(domain, potential.cutoff + skin_);
+    build(particles, domain, potential.cutoff + skin_, strips);
+    const auto make = [&](int s) {
+      make_pairs(strips_[static_cast<std::size_t>(s)], s, domain, potential.cutoff + skin_);
+    };
+    if (workers != nullptr) workers->run(static_cast<int>(strips_.size()), make);
+    else make(0);
     position_built_ = position_;
     cutoff_ = potential.cutoff;
     domain_ = domain;
   }
-  // The direct pairs without a minimum image, then those across a periodic edge with it.
+  // The direct pairs without a minimum image, strip by strip, then those across a periodic edge
+  // with it.
   const Domain open{domain.length, domain.width, false, false};
-  const PairList direct{direct_.a.data(), direct_.b.data(), direct_.count};
-  const PairList wrapped{wrapped_.a.data(), wrapped_.b.data(), wrapped_.count};
-  closest2_ =
-      accumulate_pair_forces(potential, open, direct, position_.data(), force_.data(), simd_path_);
-  if (wrapped.count > 0)
-    closest2_ = std::min(closest2_, accumulate_pair_forces(potential, domain, wrapped,
-                                                           position_.data(), force_.data(),
-                                                           simd_path_));
+  const int count = static_cast<int>(strips_.size());
+  const auto strip_forces = [&](int s) {
+    strips_[static_cast<std::size_t>(s)].closest2 = add_strip_forces(s, potential, open);
+  };
+  if (workers != nullptr) workers->run(count, strip_forces);
+  else
+    for (int s = 0; s < count; ++s) strip_forces(s);
+  closest2_ = std::numeric_limits<Real>::infinity();
+  for (const Strip& strip : strips_) {
+    closest2_ = std::min(closest2_, strip.closest2);
+    if (strip.wrapped.count > 0)
+      closest2_ = std::min(closest2_, accumulate_pair_forces(potential, domain, strip.wrapped.list(),
+                                                             position_.data(), force_.data(),
+                                                             simd_path_));
+  }
   Real energy = 0;
   if (want_energy) {
-    energy = pair_energy(potential, open, direct, position_.data()) +
-             pair_energy(potential, domain, wrapped, position_.data());
+    const Strip& only = strips_.front();  // want_energy: one strip, every pair in its lists
+    energy = pair_energy(potential, open, only.inner.list(), position_.data()) +
+             pair_energy(potential, domain, only.wrapped.list(), position_.data());
   }
   if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
     particles.fx.setZero();
@@ -303,10 +405,16 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
   const Real* force = force_.data();
   Real* fx = particles.fx.data();
   Real* fy = particles.fy.data();
-  for (std::size_t k = 0; k < order_.size(); ++k) {
-    fx[order[k]] = force[2 * k];
-    fy[order[k]] = force[2 * k + 1];
-  }
+  const auto scatter = [&](int s) {
+    const Strip& strip = strips_[static_cast<std::size_t>(s)];
+    for (int k = strip.begin; k < strip.end; ++k) {
+      fx[order[k]] = force[2 * k];
+      fy[order[k]] = force[2 * k + 1];
+    }
+  };
+  if (workers != nullptr) workers->run(count, scatter);
+  else
+    for (int s = 0; s < count; ++s) scatter(s);
   return energy;
 }
 

@@ -1,7 +1,9 @@
 // The sub-step passes of motion.hpp, written once per lane type (Real, 2 or 4 lanes).
 #include "engine/motion.hpp"
 
+#include <algorithm>
 #include <type_traits>
+#include <vector>
 
 #include "engine/simd.hpp"
 
@@ -122,9 +124,10 @@ template <class V, class Fn>
     return;
   }
   constexpr int kW = simd::kLanes<V>;
-  int i = 0;
-  for (; i + kW <= movers.count; i += kW) fn.template operator()<V>(i, i);
-  for (; i < movers.count; ++i) fn.template operator()<Real>(i, i);
+  const int first = movers.first, end = movers.first + movers.count;
+  int i = first;
+  for (; i + kW <= end; i += kW) fn.template operator()<V>(i, i - first);
+  for (; i < end; ++i) fn.template operator()<Real>(i, i - first);
 }
 
 template <class V>
@@ -233,9 +236,30 @@ template <class V>
 
 }  // namespace
 
-int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
-                   Real half_step, Real step, Real length, Real width, bool look_at_all,
-                   int* look) {
+namespace {
+
+// The movers' block b as a set of its own.
+MoverSet block_of(MoverSet movers, int b) {
+  const int from = b * kMoverBlock;
+  const int count = std::min(kMoverBlock, movers.count - from);
+  if (movers.ids != nullptr) return {movers.ids + from, count, 0};
+  return {nullptr, count, movers.first + from};
+}
+
+int blocks_of(MoverSet movers) { return (movers.count + kMoverBlock - 1) / kMoverBlock; }
+
+// fn(b) for every block, on the workers when given.
+template <class Fn>
+void over_blocks(MoverSet movers, Workers* workers, Fn&& fn) {
+  const int blocks = blocks_of(movers);
+  if (workers != nullptr && blocks > 1) workers->run(blocks, fn);
+  else
+    for (int b = 0; b < blocks; ++b) fn(b);
+}
+
+int kick_and_drift_block(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
+                         Real half_step, Real step, Real length, Real width, bool look_at_all,
+                         int* look) {
 #if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available())
     return kick_and_drift_avx2(arrays, movers, dynamic_friction, half_step, step, length, width,
@@ -245,9 +269,8 @@ int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_fri
                                    width, look_at_all, look);
 }
 
-KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
-                                    Real dynamic_friction, Real half_step,
-                                    Real velocity_threshold2) {
+KickSummary kick_summary_block(const MotionArrays& arrays, MoverSet movers,
+                               Real dynamic_friction, Real half_step, Real velocity_threshold2) {
 #if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available())
     return kick_summary_avx2(arrays, movers, dynamic_friction, half_step, velocity_threshold2);
@@ -256,11 +279,71 @@ KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
                                  velocity_threshold2);
 }
 
-MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers) {
+MotionBound bound_block(const MotionArrays& arrays, MoverSet movers) {
 #if RAINSLIDE_AVX2
   if (movers.ids == nullptr && simd::wide_available()) return bound_avx2(arrays, movers);
 #endif
   return bound_impl<Vec2>(arrays, movers);
+}
+
+// As std::max, and order-free: a NaN never replaces the running maximum.
+MotionBound larger(MotionBound a, const MotionBound& b) {
+  a.max_speed2 = a.max_speed2 < b.max_speed2 ? b.max_speed2 : a.max_speed2;
+  a.max_acceleration2 = a.max_acceleration2 < b.max_acceleration2 ? b.max_acceleration2
+                                                                  : a.max_acceleration2;
+  return a;
+}
+
+}  // namespace
+
+int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
+                   Real half_step, Real step, Real length, Real width, bool look_at_all,
+                   int* look, Workers* workers) {
+  // Block b writes its looks from look + b * kMoverBlock (never more than its movers), then the
+  // lists are closed up in block order: ascending, as one pass would write them.
+  std::vector<int> looks(static_cast<std::size_t>(blocks_of(movers)), 0);
+  over_blocks(movers, workers, [&](int b) {
+    looks[static_cast<std::size_t>(b)] =
+        kick_and_drift_block(arrays, block_of(movers, b), dynamic_friction, half_step, step,
+                             length, width, look_at_all, look + b * kMoverBlock);
+  });
+  int count = looks.empty() ? 0 : looks[0];
+  for (std::size_t b = 1; b < looks.size(); ++b) {
+    std::copy_n(look + b * kMoverBlock, looks[b], look + count);
+    count += looks[b];
+  }
+  return count;
+}
+
+KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
+                                    Real dynamic_friction, Real half_step,
+                                    Real velocity_threshold2, Workers* workers) {
+  if (movers.count <= kMoverBlock)
+    return kick_summary_block(arrays, movers, dynamic_friction, half_step, velocity_threshold2);
+  std::vector<KickSummary> parts(static_cast<std::size_t>(blocks_of(movers)));
+  over_blocks(movers, workers, [&](int b) {
+    parts[static_cast<std::size_t>(b)] = kick_summary_block(
+        arrays, block_of(movers, b), dynamic_friction, half_step, velocity_threshold2);
+  });
+  KickSummary sum = parts[0];
+  for (std::size_t b = 1; b < parts.size(); ++b) {
+    sum.bound = larger(sum.bound, parts[b].bound);
+    sum.kinetic_energy += parts[b].kinetic_energy;
+    sum.speed_sum += parts[b].speed_sum;
+    sum.slow += parts[b].slow;
+  }
+  return sum;
+}
+
+MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers, Workers* workers) {
+  if (movers.count <= kMoverBlock) return bound_block(arrays, movers);
+  std::vector<MotionBound> parts(static_cast<std::size_t>(blocks_of(movers)));
+  over_blocks(movers, workers, [&](int b) {
+    parts[static_cast<std::size_t>(b)] = bound_block(arrays, block_of(movers, b));
+  });
+  MotionBound bound = parts[0];
+  for (std::size_t b = 1; b < parts.size(); ++b) bound = larger(bound, parts[b]);
+  return bound;
 }
 
 }  // namespace rainslide::engine

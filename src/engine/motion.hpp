@@ -4,6 +4,7 @@
 #pragma once
 
 #include "engine/params.hpp"
+#include "engine/workers.hpp"
 
 namespace rainslide::engine {
 
@@ -26,11 +27,19 @@ struct MotionArrays {
   const Real* box_y_hi;
 };
 
-// The particles a pass touches: ids[0..count) ascending, or all of 0..count-1 when ids is null.
+// The particles a pass touches: ids[0..count) ascending, or all of first..first+count-1 when
+// ids is null.
 struct MoverSet {
   const int* ids;
   int count;
+  int first = 0;
 };
+
+// The passes cut their movers into blocks of this many (a multiple of every lane count), one
+// task each on the workers when given. A block's sums are added as LaneSums; the blocks' totals
+// are added in block order, so sums over more than one block differ in the last bits from one
+// long LaneSums, and are the same for any number of threads.
+inline constexpr int kMoverBlock = 8192;
 
 // The first half of a velocity Verlet sub-step: v += (F^(a)/M - mu_d g cos(alpha) v_hat)
 // half_step (Eqs. 10-12; friction stops a particle rather than reversing it; dynamic_friction
@@ -39,7 +48,7 @@ struct MoverSet {
 // look_at_all), and returns how many.
 int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
                    Real half_step, Real step, Real length, Real width, bool look_at_all,
-                   int* look);
+                   int* look, Workers* workers = nullptr);
 
 // Sums over movers, added in the order of the SIMD lanes on every path: the k-th mover of the
 // pass into partial sum k mod 4, then (p0 + p1) + (p2 + p3). Four short chains of additions
@@ -56,7 +65,8 @@ struct MotionBound {
   Real max_speed2 = 0;         // [length^2/time^2]
   Real max_acceleration2 = 0;  // [length^2/time^4]
 };
-[[nodiscard]] MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers);
+[[nodiscard]] MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers,
+                                       Workers* workers = nullptr);
 
 // The second half kick of a sub-step with what follows it read off in the same pass: the bound
 // for the next sub-step, the movers' kinetic energy and summed speed (added as LaneSums), and
@@ -69,6 +79,21 @@ struct KickSummary {
 };
 [[nodiscard]] KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
                                                   Real dynamic_friction, Real half_step,
-                                                  Real velocity_threshold2);
+                                                  Real velocity_threshold2,
+                                                  Workers* workers = nullptr);
+
+// sum over k in [0, count) of value(k), added as kick_and_summarise adds its sums: LaneSums
+// within blocks of kMoverBlock, the blocks' totals in order.
+template <class Fn>
+[[nodiscard]] Real blocked_sum(int count, Fn&& value) {
+  Real total = 0;
+  for (int from = 0; from < count; from += kMoverBlock) {
+    LaneSums block;
+    const int to = count - from < kMoverBlock ? count : from + kMoverBlock;
+    for (int k = from; k < to; ++k) block.add(k - from, value(k));
+    total = from == 0 ? block.total() : total + block.total();
+  }
+  return total;
+}
 
 }  // namespace rainslide::engine

@@ -37,14 +37,18 @@ struct Interleaved<Vec2> {  // two pairs
     dx = __builtin_shufflevector(d0, d1, 0, 2);
     dy = __builtin_shufflevector(d0, d1, 1, 3);
   }
+  template <PairSides kSides>
   [[gnu::always_inline]] static void add_forces(Real* force, const int* a, const int* b, Vec2 tx,
                                                 Vec2 ty) {
-    add_pair(force, a[0], b[0], __builtin_shufflevector(tx, ty, 0, 2));
-    add_pair(force, a[1], b[1], __builtin_shufflevector(tx, ty, 1, 3));
+    add_pair<kSides>(force, a[0], b[0], __builtin_shufflevector(tx, ty, 0, 2));
+    add_pair<kSides>(force, a[1], b[1], __builtin_shufflevector(tx, ty, 1, 3));
   }
+  template <PairSides kSides>
   [[gnu::always_inline]] static void add_pair(Real* force, int a, int b, Vec2 t) {
-    simd::store(force + a, simd::load<Vec2>(force + a) - t);
-    simd::store(force + b, simd::load<Vec2>(force + b) + t);
+    if constexpr (kSides != PairSides::kOnlyB)
+      simd::store(force + a, simd::load<Vec2>(force + a) - t);
+    if constexpr (kSides != PairSides::kOnlyA)
+      simd::store(force + b, simd::load<Vec2>(force + b) + t);
   }
 };
 
@@ -61,18 +65,20 @@ struct Interleaved<Vec4> {  // four pairs; lanes of dx, dy hold pairs 0, 2, 1, 3
     dx = __builtin_shufflevector(d01, d23, 0, 4, 2, 6);
     dy = __builtin_shufflevector(d01, d23, 1, 5, 3, 7);
   }
+  template <PairSides kSides>
   [[gnu::always_inline]] static void add_forces(Real* force, const int* a, const int* b, Vec4 tx,
                                                 Vec4 ty) {
     const Vec4 t01 = __builtin_shufflevector(tx, ty, 0, 4, 2, 6);  // tx0 ty0 tx1 ty1
     const Vec4 t23 = __builtin_shufflevector(tx, ty, 1, 5, 3, 7);  // tx2 ty2 tx3 ty3
-    Interleaved<Vec2>::add_pair(force, a[0], b[0], __builtin_shufflevector(t01, t01, 0, 1));
-    Interleaved<Vec2>::add_pair(force, a[1], b[1], __builtin_shufflevector(t01, t01, 2, 3));
-    Interleaved<Vec2>::add_pair(force, a[2], b[2], __builtin_shufflevector(t23, t23, 0, 1));
-    Interleaved<Vec2>::add_pair(force, a[3], b[3], __builtin_shufflevector(t23, t23, 2, 3));
+    using Two = Interleaved<Vec2>;
+    Two::add_pair<kSides>(force, a[0], b[0], __builtin_shufflevector(t01, t01, 0, 1));
+    Two::add_pair<kSides>(force, a[1], b[1], __builtin_shufflevector(t01, t01, 2, 3));
+    Two::add_pair<kSides>(force, a[2], b[2], __builtin_shufflevector(t23, t23, 0, 1));
+    Two::add_pair<kSides>(force, a[3], b[3], __builtin_shufflevector(t23, t23, 2, 3));
   }
 };
 
-template <class V, bool kPeriodicX, bool kPeriodicY, class Kernel>
+template <class V, bool kPeriodicX, bool kPeriodicY, PairSides kSides, class Kernel>
 [[gnu::always_inline]] inline Real pair_blocks(const Kernel& kernel, const Domain& domain,
                                                const PairList& pairs, const Real* position,
                                                Real* force) {
@@ -95,44 +101,70 @@ template <class V, bool kPeriodicX, bool kPeriodicY, class Kernel>
     // Masked, not branched: about 40 % of list pairs lie in the skin, unpredictably. Those are
     // at r >= cutoff > 0, so evaluating the kernel there is harmless.
     const V f = select(r2 < rc2, kernel.force_over_r(r2), zero);
-    Interleaved<V>::add_forces(force, pair_a + p, pair_b + p, f * dx, f * dy);
+    Interleaved<V>::template add_forces<kSides>(force, pair_a + p, pair_b + p, f * dx, f * dy);
   }
   Real smallest = closest[0];
   for (int k = 1; k < kW; ++k) smallest = closest[k] < smallest ? closest[k] : smallest;
   return smallest;
 }
 
-template <class V, class Kernel>
+// The periodic edges are only ever seen with both sides added (the list across them is
+// summed by one thread), so the split sides are compiled for open edges only.
+template <class V, PairSides kSides, class Kernel>
 [[gnu::always_inline]] inline Real pair_blocks_any_edges(const Kernel& kernel,
                                                          const Domain& domain,
                                                          const PairList& pairs,
                                                          const Real* position, Real* force) {
-  if (domain.periodic_x && domain.periodic_y)
-    return pair_blocks<V, true, true>(kernel, domain, pairs, position, force);
-  if (domain.periodic_x) return pair_blocks<V, true, false>(kernel, domain, pairs, position, force);
-  if (domain.periodic_y) return pair_blocks<V, false, true>(kernel, domain, pairs, position, force);
-  return pair_blocks<V, false, false>(kernel, domain, pairs, position, force);
+  if constexpr (kSides == PairSides::kBoth) {
+    if (domain.periodic_x && domain.periodic_y)
+      return pair_blocks<V, true, true, kSides>(kernel, domain, pairs, position, force);
+    if (domain.periodic_x)
+      return pair_blocks<V, true, false, kSides>(kernel, domain, pairs, position, force);
+    if (domain.periodic_y)
+      return pair_blocks<V, false, true, kSides>(kernel, domain, pairs, position, force);
+  }
+  return pair_blocks<V, false, false, kSides>(kernel, domain, pairs, position, force);
+}
+
+template <class V, PairSides kSides>
+[[gnu::always_inline]] inline Real pair_blocks_kernel(const PairPotential& potential,
+                                                      const Domain& domain, const PairList& pairs,
+                                                      const Real* position, Real* force) {
+  if (potential.kind == Potential::kLennardJones12_6)
+    return pair_blocks_any_edges<V, kSides>(detail::kernel_12_6(potential), domain, pairs,
+                                            position, force);
+  return pair_blocks_any_edges<V, kSides>(detail::kernel_2_1(potential), domain, pairs, position,
+                                          force);
 }
 
 template <class V>
 [[gnu::always_inline]] inline Real pair_blocks_any(const PairPotential& potential,
                                                    const Domain& domain, const PairList& pairs,
-                                                   const Real* position, Real* force) {
-  if (potential.kind == Potential::kLennardJones12_6)
-    return pair_blocks_any_edges<V>(detail::kernel_12_6(potential), domain, pairs, position, force);
-  return pair_blocks_any_edges<V>(detail::kernel_2_1(potential), domain, pairs, position, force);
+                                                   const Real* position, Real* force,
+                                                   PairSides sides) {
+  switch (sides) {
+    case PairSides::kOnlyA:
+      return pair_blocks_kernel<V, PairSides::kOnlyA>(potential, domain, pairs, position, force);
+    case PairSides::kOnlyB:
+      return pair_blocks_kernel<V, PairSides::kOnlyB>(potential, domain, pairs, position, force);
+    case PairSides::kBoth:
+      break;
+  }
+  return pair_blocks_kernel<V, PairSides::kBoth>(potential, domain, pairs, position, force);
 }
 
 Real pair_forces_baseline(const PairPotential& potential, const Domain& domain,
-                          const PairList& pairs, const Real* position, Real* force) {
-  return pair_blocks_any<Vec2>(potential, domain, pairs, position, force);
+                          const PairList& pairs, const Real* position, Real* force,
+                          PairSides sides) {
+  return pair_blocks_any<Vec2>(potential, domain, pairs, position, force, sides);
 }
 
 #if RAINSLIDE_AVX2
 [[gnu::target("avx2")]] Real pair_forces_avx2(const PairPotential& potential,
                                               const Domain& domain, const PairList& pairs,
-                                              const Real* position, Real* force) {
-  return pair_blocks_any<Vec4>(potential, domain, pairs, position, force);
+                                              const Real* position, Real* force,
+                                              PairSides sides) {
+  return pair_blocks_any<Vec4>(potential, domain, pairs, position, force, sides);
 }
 #endif
 
@@ -142,13 +174,13 @@ bool wide_simd_available() { return simd::wide_available(); }
 
 Real accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
                             const PairList& pairs, const Real* position, Real* force,
-                            SimdPath path) {
+                            SimdPath path, PairSides sides) {
 #if RAINSLIDE_AVX2
   if (path == SimdPath::kAuto && wide_simd_available())
-    return pair_forces_avx2(potential, domain, pairs, position, force);
+    return pair_forces_avx2(potential, domain, pairs, position, force, sides);
 #endif
   (void)path;
-  return pair_forces_baseline(potential, domain, pairs, position, force);
+  return pair_forces_baseline(potential, domain, pairs, position, force, sides);
 }
 
 Real pair_energy(const PairPotential& potential, const Domain& domain, const PairList& pairs,

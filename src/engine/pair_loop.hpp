@@ -18,6 +18,15 @@ enum class SimdPath {
   kBaseline,  // 2 lanes: SSE2 on every x86-64 CPU (NEON on ARM)
 };
 
+// Which particles of each pair receive its force. The force is computed alike in all three, so
+// a pair split between two threads (kOnlyA in one, kOnlyB in the other) adds the same bits as
+// kBoth would.
+enum class PairSides {
+  kBoth,   // -f on a, +f on b
+  kOnlyA,  // -f on a; b is not written
+  kOnlyB,  // +f on b; a is not written
+};
+
 struct PairList {
   // Pair p is the particles at a[p], b[p]: offsets into the interleaved arrays, 2 x the
   // particle's index (stored doubled so the loop does no index arithmetic).
@@ -33,7 +42,7 @@ struct PairList {
 // (+inf for an empty list).
 Real accumulate_pair_forces(const PairPotential& potential, const Domain& domain,
                             const PairList& pairs, const Real* position, Real* force,
-                            SimdPath path = SimdPath::kAuto);
+                            SimdPath path = SimdPath::kAuto, PairSides sides = PairSides::kBoth);
 
 // Sum of the pair energies (Eq. 6, as truncated) over the listed pairs closer than the cutoff.
 [[nodiscard]] Real pair_energy(const PairPotential& potential, const Domain& domain,

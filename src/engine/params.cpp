@@ -179,6 +179,8 @@ void validate(const Params& p) {
   }
   positive(p.max_displacement, "max_displacement");
   positive(p.substeps_per_contact_period, "substeps_per_contact_period");
+  require(p.threads >= 0 && p.threads <= kMaxThreads, "threads",
+          "must be in [0, 256] (0: every core for large slopes)", p.threads);
   if (p.epsilon == 0) {
     const Real eps = effective_epsilon(p);
     require(eps > 0 && std::isfinite(eps), "epsilon",

@@ -108,6 +108,10 @@ struct Params {
   int max_substeps = 100000;        // beyond this the step fails with a clear message
   bool time_scale_separation = true; // rain clock stands still while anything slides (Sec. 3.1)
 
+  // --- computation ---
+  int threads = 0;                  // threads of the step; 0: every core from kThreadedParticles
+                                    // particles (workers.hpp), one below. Never changes a bit.
+
   std::uint64_t seed = 1;
 };
 
@@ -133,6 +137,8 @@ struct ModelBounds {
   Real min_dt, max_dt;         // [time] the rain / output step
 };
 inline constexpr ModelBounds kModelBounds{1e3, 1, 1e-6, 10};
+// Most threads a step may run on (Params::threads).
+inline constexpr int kMaxThreads = 256;
 // Throws std::invalid_argument when n particles (from a grid or a --from frame) exceed the
 // maximum; `what` names where the count comes from.
 void check_particle_count(std::int64_t n, const std::string& what);

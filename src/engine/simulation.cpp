@@ -142,6 +142,8 @@ void Simulation::initialise() {
                        &inverse_mass_, &mover_friction_factor_})
     a->setZero(n);
   rest_.reset(n);
+  const int threads = threads_for(params_.threads, n);
+  workers_ = threads > 1 ? std::make_shared<Workers>(threads) : nullptr;
   movers_.clear();
   left_count_ = 0;
   for (int i = 0; i < n; ++i) {
@@ -284,7 +286,7 @@ bool Simulation::bulk_motion() const {
 void Simulation::compute_forces() {
   // Many movers: one half-shell pass over all pairs beats neighbourhood queries.
   if (bulk_motion()) {
-    cells_.compute_forces(particles_, potential_, domain(), false);
+    cells_.compute_forces(particles_, potential_, domain(), false, workers_.get());
     closest2_ = std::min(closest2_, cells_.closest2());
     rest_.mark_all_perturbed();
   } else {
@@ -403,30 +405,52 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
   const Strength strength = strength_;
   const bool water_changes = raining || Water::kDrainsWhenDry;
   const std::uint64_t counter0 = static_cast<std::uint64_t>(rain_steps_) << 32;
+  const std::uint64_t rain_key = rain_key_;
   if (raining) ++rain_steps_;
   if (water_changes) summary_valid_ = false;  // masses change
   changed_.clear();
-  Real water_sum = 0, runoff = 0;
-  for (int i = 0; i < n; ++i) {
-    if (status[i] == ParticleStatus::kLeft) continue;
-    Real saturation = 0;
-    if (water_changes) {
-      // Eq. 5 with a random intake per particle and step, sigma_i = I u (docs/model.md).
-      const Real u =
-          raining ? counter_uniform(rain_key_, counter0 + static_cast<std::uint64_t>(i)) : 0;
-      const WaterStep w = water_model.step(dry[i], water[i], pressure[i], u);
-      saturation = w.saturation;
-      runoff += w.runoff;
-    } else {
-      saturation = water_model.saturation(dry[i], water[i]);
+  // Blocks of particles by id, one task each: a block's water and runoff are summed in id
+  // order, the blocks' sums in block order, and those the check finds overcome (Eq. 2) are
+  // triggered afterwards in id order; a trigger changes nothing another particle's check reads.
+  const int blocks = (n + kMoverBlock - 1) / kMoverBlock;
+  rain_blocks_.resize(static_cast<std::size_t>(blocks));
+  const auto block = [&](int b) {
+    RainBlock& out = rain_blocks_[static_cast<std::size_t>(b)];
+    out.overcome.clear();
+    Real water_sum = 0, runoff = 0;
+    const int end = std::min(n, (b + 1) * kMoverBlock);
+    for (int i = b * kMoverBlock; i < end; ++i) {
+      if (status[i] == ParticleStatus::kLeft) continue;
+      Real saturation = 0;
+      if (water_changes) {
+        // Eq. 5 with a random intake per particle and step, sigma_i = I u (docs/model.md).
+        const Real u =
+            raining ? counter_uniform(rain_key, counter0 + static_cast<std::uint64_t>(i)) : 0;
+        const WaterStep w = water_model.step(dry[i], water[i], pressure[i], u);
+        saturation = w.saturation;
+        runoff += w.runoff;
+      } else {
+        saturation = water_model.saturation(dry[i], water[i]);
+      }
+      water_sum += water[i];
+      if (status[i] != ParticleStatus::kResting) continue;
+      // try_trigger's test, inlined for the quiet steps, which dominate a run.
+      const Real total_mass = dry[i] + water[i];
+      const Real resistance = strength.static_resistance(factor[i], pressure[i], total_mass,
+                                                         g_cos[i], cohesion[i], saturation);
+      if (overcomes(total_mass * g_sin[i] + fx[i], fy[i], resistance)) out.overcome.push_back(i);
     }
-    water_sum += water[i];
-    if (status[i] != ParticleStatus::kResting) continue;
-    // try_trigger's test, inlined for the quiet steps, which dominate a run.
-    const Real total_mass = dry[i] + water[i];
-    const Real resistance = strength.static_resistance(factor[i], pressure[i], total_mass,
-                                                       g_cos[i], cohesion[i], saturation);
-    if (overcomes(total_mass * g_sin[i] + fx[i], fy[i], resistance)) try_trigger(i);
+    out.water_sum = water_sum;
+    out.runoff = runoff;
+  };
+  if (workers_ && blocks > 1) workers_->run(blocks, block);
+  else
+    for (int b = 0; b < blocks; ++b) block(b);
+  Real water_sum = 0, runoff = 0;
+  for (const RainBlock& b : rain_blocks_) {
+    water_sum = &b == &rain_blocks_.front() ? b.water_sum : water_sum + b.water_sum;
+    runoff = &b == &rain_blocks_.front() ? b.runoff : runoff + b.runoff;
+    for (const int i : b.overcome) try_trigger(i);
   }
   // Water that overflows a double (compounding multiplicative rain, an extreme frame) ends the
   // run here, before any output holds an inf; validate() bounds a step's intake, not its sum.
@@ -488,7 +512,7 @@ Real Simulation::substep_limit() {
   // With the largest speed and acceleration of any mover the bound is conservative for all.
   // The last second half kick already read it off, unless something changed since.
   const MotionBound bound =
-      summary_valid_ ? summary_.bound : motion_bound(motion_arrays(), mover_set());
+      summary_valid_ ? summary_.bound : motion_bound(motion_arrays(), mover_set(), workers_.get());
   const Real max_v2 = bound.max_speed2, max_a2 = bound.max_acceleration2;
   const Real d = params_.max_displacement * sigma_;
   const Real speed = std::sqrt(max_v2), accel = std::sqrt(max_a2);
@@ -524,7 +548,7 @@ void Simulation::integrate(Real duration) {
     kick_and_drift(h);
     compute_forces();
     summary_ = half_kick_and_summarise(motion_arrays(), mover_set(), strength_.dynamic_friction,
-                                       h / 2, velocity_threshold2());
+                                       h / 2, velocity_threshold2(), workers_.get());
     summary_valid_ = true;
     elapsed_in_step_ += h;
     update_status();
@@ -572,7 +596,7 @@ void Simulation::kick_and_drift(Real h) {
   const int looks =
       engine::kick_and_drift(motion_arrays(), mover_set(), strength_.dynamic_friction, h / 2, h,
                              params_.slope_length, params_.slope_width, !grid_stale_,
-                             look_.data());
+                             look_.data(), workers_.get());
   bool someone_left = false;
   for (int k = 0; k < looks; ++k) {
     const int i = look_[k];
@@ -663,15 +687,18 @@ void Simulation::finish_step() {
     const Real* vy = particles_.vy.data();
     const Real* dry = particles_.dry_mass.data();
     const Real* water = particles_.water.data();
-    LaneSums kinetic_sums, speed_sums;
-    int k = 0;
-    for_each_mover(movers_, n, [&](int i) {
-      const Real v2 = vx[i] * vx[i] + vy[i] * vy[i];
-      kinetic_sums.add(k, 0.5 * (dry[i] + water[i]) * v2);
-      speed_sums.add(k++, std::sqrt(v2));
+    const bool everyone = static_cast<int>(movers_.size()) == n;
+    const int* ids = movers_.data();
+    const auto id = [&](int k) { return everyone ? k : ids[k]; };
+    const int count = static_cast<int>(movers_.size());
+    kinetic = blocked_sum(count, [&](int k) {
+      const int i = id(k);
+      return 0.5 * (dry[i] + water[i]) * (vx[i] * vx[i] + vy[i] * vy[i]);
     });
-    kinetic = kinetic_sums.total();
-    speed_sum = speed_sums.total();
+    speed_sum = blocked_sum(count, [&](int k) {
+      const int i = id(k);
+      return std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]);
+    });
   }
   o.on_slope = n - left_count_;
   if (!std::isfinite(kinetic)) {

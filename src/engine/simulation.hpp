@@ -3,6 +3,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -21,6 +22,7 @@
 #include "engine/rng.hpp"
 #include "engine/strength.hpp"
 #include "engine/surface.hpp"
+#include "engine/workers.hpp"
 
 namespace rainslide::engine {
 
@@ -65,6 +67,8 @@ class Simulation {
   void apply(const Command& command);
 
   [[nodiscard]] const Params& params() const { return params_; }
+  // Threads the step runs on (params.threads, or what 0 chose for this many particles).
+  [[nodiscard]] int threads() const { return workers_ ? workers_->threads() : 1; }
   [[nodiscard]] const Particles& particles() const { return particles_; }
   [[nodiscard]] const Surface& surface() const { return surface_; }
   [[nodiscard]] const Observables& observables() const { return observables_; }
@@ -99,7 +103,8 @@ class Simulation {
 
   // A Simulation holds only values (arrays, vectors, plain structs; no pointer into itself, no
   // cache keyed by an address), so a copy is an exact snapshot: the copy and the original step
-  // on bit for bit alike. [bytes] What such a copy holds: the object and everything it
+  // on bit for bit alike. (The one exception, the threads of the step, hold no state: a copy
+  // shares them, and copies stepped at once take turns with them.) [bytes] What such a copy holds: the object and everything it
   // allocates (particle arrays, surface fields, neighbour lists, rest forces, the catalog).
   [[nodiscard]] std::size_t snapshot_bytes() const;
 
@@ -136,6 +141,7 @@ class Simulation {
   Particles particles_;
   Surface surface_;
   CellList cells_;      // full half-shell pair loop, when many particles move
+  std::shared_ptr<Workers> workers_;  // the step's threads beyond the caller's; null: one thread
   CellGrid grid_;       // linked cells, for the neighbourhoods of the few that move
   RestForces rest_;     // resting particles' forces from resting neighbours
   EventCatalog catalog_;
@@ -160,6 +166,11 @@ class Simulation {
   std::vector<int> movers_;           // ids of moving particles, ascending
   bool grid_stale_ = true;            // grid_ needs a rebuild before its next use
   std::vector<int> changed_;          // status changes in the current sub-step
+  struct RainBlock {                  // what rain_and_check found in one block of particles
+    Real water_sum = 0, runoff = 0;   // [mass]
+    std::vector<int> overcome;        // resting particles past Eq. 2, ascending
+  };
+  std::vector<RainBlock> rain_blocks_;
   std::vector<int> look_;             // movers kick_and_drift says need apply_boundaries
   Real elapsed_in_step_ = 0;          // [time] sub-step time already integrated in this step
   Real closest2_ = std::numeric_limits<Real>::infinity();  // [length^2] smallest pair
