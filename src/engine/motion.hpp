@@ -39,7 +39,7 @@ struct MoverSet {
 // task each on the workers when given. A block's sums are added as LaneSums; the blocks' totals
 // are added in block order, so sums over more than one block differ in the last bits from one
 // long LaneSums, and are the same for any number of threads.
-inline constexpr int kMoverBlock = 8192;
+inline constexpr int kMoverBlock = 4096;
 
 // The first half of a velocity Verlet sub-step: v += (F^(a)/M - mu_d g cos(alpha) v_hat)
 // half_step (Eqs. 10-12; friction stops a particle rather than reversing it; dynamic_friction
