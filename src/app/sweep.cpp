@@ -277,6 +277,20 @@ std::vector<SweepPoint> summarize(const std::filesystem::path& dir, const SweepP
   return points;
 }
 
+// A point run here next to jobs - 1 others: one thread each (the cores are the jobs'), unless
+// the sweep sets threads itself. Threads change no bit, so the results are those of
+// point_command.
+std::vector<std::string> local_command(const SweepPlan& plan, const SweepPoint& point,
+                                       const std::filesystem::path& dir, std::size_t jobs) {
+  std::vector<std::string> c = point_command(plan, point, dir);
+  const auto sets_threads = [](const std::string& s) { return s.rfind("threads=", 0) == 0; };
+  const bool chosen = std::any_of(plan.sets.begin(), plan.sets.end(), sets_threads) ||
+                      std::any_of(point.values.begin(), point.values.end(),
+                                  [](const auto& kv) { return kv.first == "threads"; });
+  if (jobs > 1 && !chosen) c.insert(c.end(), {"--threads", "1"});
+  return c;
+}
+
 // One child: `rainslide run ...` in a process group of its own (the driver forwards signals
 // once), stdout and stderr into logs/<point>.txt.
 pid_t spawn(const std::vector<std::string>& command, const std::filesystem::path& log) {
@@ -369,7 +383,7 @@ int run_local(const SweepRequest& request, const SweepPlan& plan, std::ostream& 
       const SweepPoint& p = plan.points[todo[next]];
       std::error_code ec;
       std::filesystem::remove_all(dir / "runs" / p.name, ec);  // an unfinished earlier attempt
-      running.push_back({spawn(point_command(plan, p, dir), dir / "logs" / (p.name + ".txt")),
+      running.push_back({spawn(local_command(plan, p, dir, jobs), dir / "logs" / (p.name + ".txt")),
                          todo[next], std::chrono::steady_clock::now()});
       ++next;
     }
