@@ -74,6 +74,16 @@ std::string entry_lua(const JournalEntry& e) {
     return out + "rain = " + lua_number(rain->intensity) + "}";
   if (const auto* set = std::get_if<engine::SetParam>(&command))
     return out + "set = " + lua_quoted(set->name) + ", value = " + lua_param(set->value) + "}";
+  const auto region = [](const engine::Region& r) {
+    return ", x = " + lua_number(r.x) + ", y = " + lua_number(r.y) + ", w = " + lua_number(r.w) +
+           ", h = " + lua_number(r.h);
+  };
+  if (const auto* iv = std::get_if<engine::Intervene>(&command))
+    return out + "intervene = \"" + engine::intervention_name(iv->kind) + "\"" +
+           region(iv->region) + ", amount = " + lua_number(iv->amount) + "}";
+  if (std::holds_alternative<engine::UndoIntervention>(command)) return out + "undo = true}";
+  if (const auto* asset = std::get_if<engine::PlaceAsset>(&command))
+    return out + "asset = " + lua_quoted(asset->name) + region(asset->region) + "}";
   const auto& paint = std::get<engine::PaintSurface>(command);
   out += "paint = ";
   out += paint.field == engine::SurfaceField::kCohesion ? "\"cohesion\"" : "\"friction_factor\"";

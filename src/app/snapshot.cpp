@@ -90,6 +90,23 @@ void visit_state(Visitor& d, const engine::Simulation& a, const engine::Simulati
     d.value("trigger " + std::to_string(k) + " particle", t.particle, v.particle);
     d.value("trigger " + std::to_string(k) + " x", t.x, v.x);
   }
+  // Interventions and assets (a run without any hashes as it always did).
+  const auto &iv = a.interventions(), &jv = b.interventions();
+  if (!iv.applied.empty() || !jv.applied.empty() || !iv.assets.empty() || !jv.assets.empty() ||
+      iv.removed != jv.removed) {
+    d.value("interventions", iv.applied.size(), jv.applied.size());
+    d.value("assets", iv.assets.size(), jv.assets.size());
+    d.value("removed", iv.removed, jv.removed);
+    d.value("drained_water", iv.drained_water, jv.drained_water);
+    d.value("wall_impulse", iv.wall_impulse, jv.wall_impulse);
+    d.value("hits", a.hits().size(), b.hits().size());
+    for (std::size_t k = 0; d.wants_more() && k < a.hits().size(); ++k) {
+      d.value("hit " + std::to_string(k) + " particles", a.hits()[k].particles,
+              b.hits()[k].particles);
+      d.value("hit " + std::to_string(k) + " kinetic_energy", a.hits()[k].kinetic_energy,
+              b.hits()[k].kinetic_energy);
+    }
+  }
   for (const engine::ParamInfo& info : engine::param_table())
     d.value("parameter " + std::string(info.name), engine::get_param(a.params(), info.name),
             engine::get_param(b.params(), info.name));

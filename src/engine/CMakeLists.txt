@@ -1,6 +1,7 @@
 # The physics: depends on Eigen only, includes nothing else of ours.
 add_library(rainslide_engine
   params.cpp param_table.cpp particles.cpp surface.cpp cell_list.cpp pair_loop.cpp motion.cpp cell_grid.cpp simulation.cpp
+  interventions.cpp simulation_interventions.cpp
   analytic.cpp hydrology.cpp strength.cpp rest_forces.cpp catalog.cpp boundaries.cpp units.cpp)
 target_include_directories(rainslide_engine PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_engine PUBLIC Eigen3::Eigen)

@@ -41,3 +41,19 @@ void EventCatalog::end_step(Real kinetic_energy, Real dt, int moving, Real dynam
 }
 
 }  // namespace rainslide::engine
+
+namespace rainslide::engine {
+
+void EventCatalog::record_hit(int asset, std::int64_t event, Real rain_time, Real dynamics_time,
+                              Real energy) {
+  // Hits of the ongoing event are at the back; few assets, so a short search.
+  for (auto it = hits_.rbegin(); it != hits_.rend() && it->event == event; ++it) {
+    if (it->asset != asset) continue;
+    ++it->particles;
+    it->kinetic_energy += energy;
+    return;
+  }
+  hits_.push_back({asset, event, rain_time, dynamics_time, 1, energy});
+}
+
+}  // namespace rainslide::engine

@@ -22,15 +22,20 @@ class EventCatalog {
   // when nothing moves any more.
   void end_step(Real kinetic_energy, Real dt, int moving, Real dynamics_time);
 
+  // A moving particle entered asset `asset` during event `event` with kinetic energy `energy`:
+  // counted in that pair's record, opened at the first.
+  void record_hit(int asset, std::int64_t event, Real rain_time, Real dynamics_time, Real energy);
   [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
+  [[nodiscard]] const std::vector<HitRecord>& hits() const { return hits_; }
   [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return triggers_; }
   [[nodiscard]] bool ongoing() const { return !events_.empty() && events_.back().ongoing(); }
   // What a copy allocates.
-  [[nodiscard]] std::size_t heap_bytes() const { return engine::heap_bytes_of(events_, triggers_); }
+  [[nodiscard]] std::size_t heap_bytes() const { return engine::heap_bytes_of(events_, triggers_, hits_); }
 
  private:
   std::vector<EventRecord> events_;
   std::vector<TriggerRecord> triggers_;
+  std::vector<HitRecord> hits_;
 };
 
 }  // namespace rainslide::engine

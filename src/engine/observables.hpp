@@ -31,6 +31,7 @@ struct Observables {
                                   // sub-step); +inf when nothing moved. Resting pairs keep the
                                   // distance they had when they came to rest.
   std::int64_t events = 0;        // events started so far
+  int removed = 0;                // of those that left, the particles a cut took away
 };
 
 // The slope's strength and water, averaged over the particles on the slope; computed when asked
@@ -67,6 +68,17 @@ struct EventRecord {
   int first_particle = -1;        // id of the first particle to trigger
   Real first_x = 0, first_y = 0;  // [length] its position at the trigger
   [[nodiscard]] bool ongoing() const { return end_dynamics_time < 0; }
+};
+
+// An avalanche reaching an asset (interventions.hpp): one record per asset and event, from the
+// first moving particle inside the asset's region.
+struct HitRecord {
+  int asset = -1;                 // index in the order the assets were placed
+  std::int64_t event = -1;        // the event's id
+  Real rain_time = 0;             // [time] rain clock at the first particle's arrival
+  Real dynamics_time = 0;         // [time] dynamics clock then
+  int particles = 0;              // distinct moving particles that entered it in this event
+  Real kinetic_energy = 0;        // [energy] sum of (m + w) v^2 / 2 of those as they entered
 };
 
 // Every static -> dynamic transition.

@@ -9,6 +9,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/analytic.hpp"
 #include "engine/boundaries.hpp"
@@ -26,7 +27,9 @@ std::size_t Simulation::snapshot_bytes() const {
          cells_.heap_bytes() + grid_.heap_bytes() + rest_.heap_bytes() + catalog_.heap_bytes() +
          heap_bytes_of(factor_, cohesion_, g_sin_, g_cos_, box_x_lo_, box_x_hi_, box_y_lo_,
                        box_y_hi_, total_mass_, inverse_mass_, mover_friction_factor_, movers_,
-                       changed_, look_);
+                       changed_, look_) +
+         heap_bytes_of(walls_, drain_level_, held_, asset_, hit_event_, hit_asset_) +
+         interventions_heap_bytes(interventions_);
 }
 namespace {
 
@@ -197,6 +200,13 @@ void Simulation::refresh_local(int i) {
   box_x_hi_[i] = hi;
   box_y_lo_[i] = cy * surface_.cell;
   box_y_hi_[i] = (cy + 1) * surface_.cell;
+  if (spatial_) {
+    const Spot spot = spot_at(interventions_, params_.radius, x, y, box_x_lo_[i], box_x_hi_[i],
+                              box_y_lo_[i], box_y_hi_[i]);
+    drain_level_[i] = spot.drain_level;
+    held_[i] = spot.held ? 1 : 0;
+    asset_[i] = spot.asset;
+  }
 }
 
 // After a move: look up again only when the particle left its box.
@@ -316,17 +326,23 @@ Real Simulation::static_resistance(int i) const {
                                      g_cos_[i], cohesion_[i], saturation_at(i));
 }
 
+// The downslope component of F^(a) = F^(g) + F^(i) (Eqs. 3, 4); against a wall's face the wall
+// takes whatever pushes downslope.
+Real Simulation::active_force_x(int i, Real total_mass) const {
+  const Real ax = total_mass * g_sin_[i] + particles_.fx[i];
+  return spatial_ && held_[i] != 0 ? std::min<Real>(ax, 0) : ax;
+}
+
 // Eq. 2 with F^(a) = F^(g) + F^(i) (Eqs. 3, 4).
 bool Simulation::overcomes_resistance(int i) const {
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-  return overcomes(total_mass * g_sin_[i] + particles_.fx[i], particles_.fy[i],
-                   static_resistance(i));
+  return overcomes(active_force_x(i, total_mass), particles_.fy[i], static_resistance(i));
 }
 
 Real Simulation::factor_of_safety(int i) const {
   if (particles_.status[i] == ParticleStatus::kLeft) return std::numeric_limits<Real>::quiet_NaN();
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-  const Real ax = total_mass * g_sin_[i] + particles_.fx[i], ay = particles_.fy[i];
+  const Real ax = active_force_x(i, total_mass), ay = particles_.fy[i];
   return engine::factor_of_safety(static_resistance(i), std::sqrt(ax * ax + ay * ay));
 }
 
@@ -382,12 +398,15 @@ bool Simulation::try_trigger(int i) {
   catalog_.record_trigger(i, particles_.x[i], particles_.y[i], observables_.rain_time,
                           observables_.dynamics_time + elapsed_in_step_, particles_);
   ++observables_.triggered;
+  if (spatial_ && asset_[i] >= 0) note_hit(i);
   return true;
 }
 
 // One rain-clock step of the water (hydrology.hpp) and the check of every resting particle
 // against Eq. 2 under the strength it leaves (strength.hpp): one pass over the particles.
-template <class Water>
+// kSpatial: drains hold the water down, walls hold particles (interventions.hpp); a run without
+// them compiles the pass as it always was.
+template <class Water, bool kSpatial>
 void Simulation::rain_and_check(const Water& water_model, bool raining) {
   const int n = particles_.size();
   Real* water = particles_.water.data();
@@ -401,6 +420,11 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
   const Real* g_sin = g_sin_.data();
   const Real* g_cos = g_cos_.data();
   const Strength strength = strength_;
+  [[maybe_unused]] const Real* drain = drain_level_.data();
+  [[maybe_unused]] const std::uint8_t* held = held_.data();
+  [[maybe_unused]] const Real capacity = params_.water_capacity;
+  [[maybe_unused]] const Real saturated_ratio = params_.saturated_pore_pressure_ratio;
+  [[maybe_unused]] Real drained = 0;
   const bool water_changes = raining || Water::kDrainsWhenDry;
   const std::uint64_t counter0 = static_cast<std::uint64_t>(rain_steps_) << 32;
   if (raining) ++rain_steps_;
@@ -420,13 +444,27 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
     } else {
       saturation = water_model.saturation(dry[i], water[i]);
     }
+    if constexpr (kSpatial) {
+      if (std::isfinite(drain[i])) {  // a drain: the water and the pore pressure held down
+        const Real most = drain[i] * capacity * dry[i];
+        if (water[i] > most) {
+          drained += water[i] - most;
+          water[i] = most;
+          saturation = water_model.saturation(dry[i], water[i]);
+        }
+        pressure[i] = std::min(pressure[i], drain[i] * saturated_ratio);
+      }
+    }
     water_sum += water[i];
     if (status[i] != ParticleStatus::kResting) continue;
     // try_trigger's test, inlined for the quiet steps, which dominate a run.
     const Real total_mass = dry[i] + water[i];
     const Real resistance = strength.static_resistance(factor[i], pressure[i], total_mass,
                                                        g_cos[i], cohesion[i], saturation);
-    if (overcomes(total_mass * g_sin[i] + fx[i], fy[i], resistance)) try_trigger(i);
+    Real ax = total_mass * g_sin[i] + fx[i];
+    if constexpr (kSpatial)
+      if (held[i] != 0) ax = std::min<Real>(ax, 0);  // the wall takes the downslope push
+    if (overcomes(ax, fy[i], resistance)) try_trigger(i);
   }
   // Water that overflows a double (compounding multiplicative rain, an extreme frame) ends the
   // run here, before any output holds an inf; validate() bounds a step's intake, not its sum.
@@ -441,6 +479,7 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
   }
   total_water_ = water_sum;
   observables_.runoff += runoff;
+  if constexpr (kSpatial) interventions_.drained_water += drained;
   if (!changed_.empty()) update_status();
   // The movers' masses and pore pressures changed (those that triggered just now have theirs
   // already); outside the loop above, which the quiet steps run alone.
@@ -472,8 +511,11 @@ void Simulation::step() {
   elapsed_in_step_ = anything_moving ? 0 : params_.dt;
   if (rain_acts) {
     const bool raining = params_.rain_intensity > 0;
-    with_water_model(params_, raining,
-                     [&](const auto& water) { rain_and_check(water, raining); });
+    with_water_model(params_, raining, [&](const auto& water) {
+      using Water = std::decay_t<decltype(water)>;
+      if (spatial_) rain_and_check<Water, true>(water, raining);
+      else rain_and_check<Water, false>(water, raining);
+    });
   }
   elapsed_in_step_ = 0;
   if (anything_moving) integrate(params_.dt);
@@ -526,6 +568,7 @@ void Simulation::integrate(Real duration) {
     summary_ = half_kick_and_summarise(motion_arrays(), mover_set(), strength_.dynamic_friction,
                                        h / 2, velocity_threshold2());
     summary_valid_ = true;
+    if (spatial_ && !walls_.empty()) hold_at_walls();
     elapsed_in_step_ += h;
     update_status();
     remaining -= h;
@@ -597,9 +640,13 @@ void Simulation::leave(int i) {
 void Simulation::apply_boundaries(int i) {
   Real& x = particles_.x[i];
   Real& y = particles_.y[i];
+  if (spatial_ && !walls_.empty())
+    interventions_.wall_impulse += stop_at_walls(walls_, box_x_lo_[i], box_x_hi_[i], x, y,
+                                                 particles_.vx[i], total_mass_[i]);
   if (!keep_inside(params_, x, y, particles_.vx[i], particles_.vy[i])) return leave(i);
   if (!grid_stale_) grid_.move(i, x, y);
   refresh_local_if_moved(i);
+  if (spatial_ && asset_[i] >= 0) note_hit(i);
 }
 
 // After the forces at the new positions: moving particles slower than the threshold stop where
@@ -687,6 +734,7 @@ void Simulation::finish_step() {
   o.total_water = total_water_;
   o.closest_approach = std::sqrt(closest2_);
   o.events = static_cast<std::int64_t>(catalog_.events().size());
+  o.removed = interventions_.removed;
   catalog_.end_step(kinetic, params_.dt, moving, o.dynamics_time);
 }
 
@@ -723,6 +771,12 @@ void Simulation::apply(const Command& command) {
                                   ": every value must be finite and >= 0");
     field = paint->values;
     for (int i = 0; i < particles_.size(); ++i) refresh_local(i);
+  } else if (const auto* iv = std::get_if<Intervene>(&command)) {
+    intervene(*iv);
+  } else if (std::holds_alternative<UndoIntervention>(command)) {
+    undo_intervention();
+  } else {
+    place_asset(std::get<PlaceAsset>(command));
   }
 }
 

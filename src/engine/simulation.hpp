@@ -12,6 +12,7 @@
 #include "engine/catalog.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/cell_list.hpp"
+#include "engine/interventions.hpp"
 #include "engine/motion.hpp"
 #include "engine/observables.hpp"
 #include "engine/param_table.hpp"
@@ -44,7 +45,9 @@ struct PaintSurface {
   SurfaceField field;
   Eigen::Array<Real, Eigen::Dynamic, Eigen::Dynamic> values;  // same shape as the field
 };
-using Command = std::variant<SetParam, SetRainIntensity, PaintSurface>;
+// Interventions and assets (interventions.hpp) are commands too, so a session replays them.
+using Command = std::variant<SetParam, SetRainIntensity, PaintSurface, Intervene,
+                             UndoIntervention, PlaceAsset>;
 
 class Simulation {
  public:
@@ -70,6 +73,24 @@ class Simulation {
   [[nodiscard]] const Observables& observables() const { return observables_; }
   [[nodiscard]] const std::vector<EventRecord>& events() const { return catalog_.events(); }
   [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return catalog_.triggers(); }
+  [[nodiscard]] const std::vector<HitRecord>& hits() const { return catalog_.hits(); }
+  // The interventions in force, the assets, and their totals (interventions.hpp).
+  [[nodiscard]] const Interventions& interventions() const { return interventions_; }
+  // Is particle i held against a wall's upslope face? (Eq. 2 then sees no downslope push: the
+  // wall takes what static friction cannot, wall_reaction().)
+  [[nodiscard]] bool held_by_wall(int i) const { return spatial_ && held_[i] != 0; }
+  // The force the walls take now: the sum of wall_reaction() over the resting particles held
+  // against them. [force]
+  [[nodiscard]] Real wall_force() const;
+  // Eq. 2 at particle i, as the trigger sees it: the active force F^(a) (the downslope push a
+  // wall takes left out), the static resistance F^(s) + c', and their ratio.
+  struct ForceBalance {
+    Real active_x = 0, active_y = 0;  // [force]
+    Real driving = 0;                 // [force] |F^(a)|
+    Real resisting = 0;               // [force] F^(s) + c'
+    Real factor_of_safety = 0;        // resisting / driving (+inf when nothing drives)
+  };
+  [[nodiscard]] ForceBalance force_balance(int i) const;
   // Means, extremes and factors of safety over the slope now (computed on the first call after
   // a step or a command, then kept).
   [[nodiscard]] const SlopeState& slope_state() const;
@@ -112,7 +133,7 @@ class Simulation {
   void rebuild_forces();
   void ensure_grid();
   [[nodiscard]] bool bulk_motion() const;
-  template <class Water>
+  template <class Water, bool kSpatial>
   void rain_and_check(const Water& water, bool raining);
   void integrate(Real duration);
   [[nodiscard]] Real substep_limit();
@@ -131,6 +152,16 @@ class Simulation {
   void leave(int i);
   void apply_boundaries(int i);
   void finish_step();
+  // Interventions (simulation_interventions.cpp).
+  void intervene(const Intervene& command);
+  void undo_intervention();
+  void place_asset(const PlaceAsset& command);
+  void refresh_spatial();
+  void remove_particle(int i);
+  void note_hit(int i);
+  void drain_now();
+  void hold_at_walls();
+  [[nodiscard]] Real active_force_x(int i, Real total_mass) const;
 
   Params params_;
   Particles particles_;
@@ -171,6 +202,16 @@ class Simulation {
   KickSummary summary_;
   bool summary_valid_ = false;
   bool failed_ = false;
+  // Interventions: what is in force, and per particle what the spatial ones say where it stands
+  // (sized when the first drain, wall or asset is placed; read only while spatial_).
+  Interventions interventions_;
+  bool spatial_ = false;
+  std::vector<Wall> walls_;
+  RealArray drain_level_;             // water at most this x capacity, r_u at most this x r_sat
+  std::vector<std::uint8_t> held_;    // 1: against a wall's upslope face
+  std::vector<int> asset_;            // the asset it stands in, -1 none
+  std::vector<std::int64_t> hit_event_;  // the event and asset it was last counted in a hit for
+  std::vector<int> hit_asset_;
   mutable SlopeState slope_state_;
   mutable bool slope_state_valid_ = false;
 };

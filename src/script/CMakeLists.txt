@@ -12,6 +12,7 @@ add_library(rainslide_script
   bind_control.cpp
   bind_sweep.cpp
   bind_session.cpp
+  bind_intervene.cpp
   scenario.cpp)
 target_include_directories(rainslide_script PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_script PUBLIC rainslide_engine PkgConfig::LUA)

@@ -105,9 +105,12 @@ int add_handler(lua_State* L, std::vector<Handler> Context::*list, int fn) {
 }
 
 int l_on_event(lua_State* L) {
-  static const char* const kKinds[] = {"start", "end", nullptr};
+  static const char* const kKinds[] = {"start", "end", "hit", nullptr};
   const int kind = luaL_checkoption(L, 1, nullptr, kKinds);
-  return add_handler(L, kind == 0 ? &Context::on_event_start : &Context::on_event_end, 2);
+  return add_handler(L, kind == 0   ? &Context::on_event_start
+                        : kind == 1 ? &Context::on_event_end
+                                    : &Context::on_hit,
+                     2);
 }
 
 int l_on_step(lua_State* L) { return add_handler(L, &Context::on_step, 1); }

@@ -142,15 +142,40 @@ SessionEntry read_entry(const Node& node, const std::string& where) {
   const Node* set = f.find("set");
   const Node* paint = f.find("paint");
   const Node* side = f.find("branch_side");
+  const Node* intervene = f.find("intervene");
+  const Node* undo = f.find("undo");
+  const Node* asset = f.find("asset");
   if ((lua != nullptr) + (rain != nullptr) + (set != nullptr) + (paint != nullptr) +
-          (side != nullptr) != 1)
-    throw std::invalid_argument(where + ": give exactly one of lua, rain, set, paint, branch_side");
+          (side != nullptr) + (intervene != nullptr) + (undo != nullptr) + (asset != nullptr) !=
+      1)
+    throw std::invalid_argument(where +
+                                ": give exactly one of lua, rain, set, paint, branch_side, "
+                                "intervene, undo, asset");
+  const auto region = [&f] {
+    return engine::Region{f.number("x", 0), f.number("y", 0), f.number("w", 0), f.number("h", 0)};
+  };
   if (lua) {
     e.kind = SessionEntry::Kind::kLua;
     e.lua = f.text("lua");
   } else if (side) {
     e.kind = SessionEntry::Kind::kBranchSide;
     e.branch_side = static_cast<int>(std::min<std::int64_t>(f.whole("branch_side", 1), 1 << 30));
+  } else if (intervene) {
+    e.kind = SessionEntry::Kind::kCommand;
+    const std::string kind = f.text("intervene");
+    engine::Intervene iv;
+    if (!engine::intervention_kind(kind, iv.kind))
+      throw f.error("intervene", "must be one of cut, load, drain, roots, wall");
+    iv.region = region();
+    iv.amount = f.number("amount", 0);
+    e.command = iv;
+  } else if (undo) {
+    e.kind = SessionEntry::Kind::kCommand;
+    if (undo->type != LUA_TBOOLEAN || !undo->boolean) throw f.error("undo", "must be true");
+    e.command = engine::UndoIntervention{};
+  } else if (asset) {
+    e.kind = SessionEntry::Kind::kCommand;
+    e.command = engine::PlaceAsset{f.text("asset"), region()};
   } else if (rain) {
     e.kind = SessionEntry::Kind::kCommand;
     e.command = engine::SetRainIntensity{f.number("rain", 0)};

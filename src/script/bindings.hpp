@@ -11,6 +11,9 @@ void open_schedule_api(lua_State* L, int base);  // at, every, when, on_*, lesso
 void open_state_api(lua_State* L, int base);     // clock, state, particle, events, analytic
 void open_control_api(lua_State* L, int base);   // pause, stop, export, paint
 void open_session_api(lua_State* L, int base);   // session
+void open_intervene_api(lua_State* L, int base); // cut, load, drain, roots, wall, undo, asset, cell
+// Pushes one hit as a table (see docs/lua-api.md "asset{}").
+void push_hit(lua_State* L, const engine::Simulation& sim, const engine::HitRecord& hit);
 
 // Pushes one event as a table (see docs/lua-api.md "events()").
 void push_event(lua_State* L, const engine::EventRecord& event);

@@ -19,7 +19,7 @@ Context::~Context() {
 
 std::size_t Context::callback_count() const {
   return timers.size() + watches.size() + on_start.size() + on_step.size() +
-         on_event_start.size() + on_event_end.size() + lessons.size() + paints.size();
+         on_event_start.size() + on_event_end.size() + on_hit.size() + lessons.size() + paints.size();
 }
 
 double Context::now(Clock clock) const {

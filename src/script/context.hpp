@@ -145,12 +145,14 @@ struct Context {
   std::vector<int> branch_sides;        // ordinals this run is the branch side of
   std::vector<Timer> timers;
   std::vector<Watch> watches;
-  std::vector<Handler> on_start, on_step, on_event_start, on_event_end;
+  std::vector<Handler> on_start, on_step, on_event_start, on_event_end, on_hit;
   std::vector<Lesson> lessons;
   std::vector<DeferredPaint> paints;
+  std::vector<engine::Command> setup_commands;  // assets and interventions of the top level
   std::deque<CallbackInfo> finished;  // the latest finished (or failed paint) entries, oldest first
   std::size_t events_started = 0;  // events whose start callbacks ran
   std::size_t events_ended = 0;    // leading events whose end callbacks ran
+  std::size_t hits_seen = 0;       // hits whose on_event("hit") callbacks ran
   int current_lesson = -1;         // index of the lesson being resumed
   bool painting = false;
   Eigen::Array<double, Eigen::Dynamic, Eigen::Dynamic> paint_buffer;

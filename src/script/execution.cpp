@@ -38,6 +38,11 @@ int l_invoke(lua_State* L) {
       push_event(L, c.sim->events()[task->event]);
       lua_call(L, 1, 0);
       return 0;
+    case TaskKind::kHit:
+      lua_rawgeti(L, LUA_REGISTRYINDEX, task->ref);
+      push_hit(L, *c.sim, c.sim->hits()[task->event]);
+      lua_call(L, 1, 0);
+      return 0;
     case TaskKind::kPaint: {
       lua_rawgeti(L, LUA_REGISTRYINDEX, task->ref);
       return paint_now(L, c, task->field, lua_gettop(L));

@@ -11,6 +11,7 @@ enum class TaskKind {
   kCall,       // fn()
   kCondition,  // fn() -> truthy?
   kEvent,      // fn(event)
+  kHit,        // fn(hit): an avalanche reached an asset
   kLine,       // the ':' line
   kPaint,      // a paint() deferred from the top level
   kRainStop,   // built-in: rain(0) at a preset's stop time (no Lua function)
@@ -20,7 +21,7 @@ enum class TaskKind {
 struct Task {
   TaskKind kind = TaskKind::kCall;
   int ref = LUA_NOREF;           // the Lua function
-  std::size_t event = 0;         // kEvent: index into sim->events()
+  std::size_t event = 0;         // kEvent: index into sim->events(); kHit: into sim->hits()
   engine::SurfaceField field = engine::SurfaceField::kCohesion;  // kPaint
   const std::string* code = nullptr;  // kLine
   Site site;                     // where the function was written (fallback error location)

@@ -493,6 +493,7 @@ int l_setup(lua_State* L) {
   open_control_api(L, base);
   open_sweep_api(L, base);
   open_session_api(L, base);
+  open_intervene_api(L, base);
   lua_pushvalue(L, base);
   c.base_ref = luaL_ref(L, LUA_REGISTRYINDEX);
 

@@ -80,6 +80,9 @@ void run_events(Context& c) {
     const std::size_t index = c.events_ended++;
     run_handlers(c, &Context::on_event_end, TaskKind::kEvent, index);
   }
+  const auto& hits = c.sim->hits();
+  while (c.hits_seen < hits.size() && !c.pending.stop)
+    run_handlers(c, &Context::on_hit, TaskKind::kHit, c.hits_seen++);
 }
 
 void run_timers(Context& c) {
@@ -276,6 +279,7 @@ std::vector<CallbackInfo> list_callbacks(const Context& c) {
     out.push_back(info("on_event(start)", h.site, h.failure, false));
   for (const Handler& h : c.on_event_end)
     out.push_back(info("on_event(end)", h.site, h.failure, false));
+  for (const Handler& h : c.on_hit) out.push_back(info("on_event(hit)", h.site, h.failure, false));
   for (const Lesson& l : c.lessons)
     out.push_back(info("lesson", l.site, l.failure, l.wait == Wait::kFinished));
   out.insert(out.end(), c.finished.begin(), c.finished.end());
@@ -327,6 +331,7 @@ void Scenario::attach(engine::Simulation& sim) {
   c.phase = Phase::kRunning;
   c.rng = engine::Rng(sim.params().seed, engine::kScriptStream);
   c.events_started = c.events_ended = 0;
+  c.hits_seen = 0;
   const auto paints = std::move(c.paints);
   c.paints.clear();
   for (const DeferredPaint& paint : paints) {
@@ -343,6 +348,9 @@ void Scenario::attach(engine::Simulation& sim) {
     }
     luaL_unref(c.L, LUA_REGISTRYINDEX, paint.ref);
   }
+  // Assets and interventions of the top level, in the order written, on the painted fields.
+  for (const engine::Command& command : c.setup_commands) sim.apply(command);
+  c.setup_commands.clear();
   run_handlers(c, &Context::on_start, TaskKind::kCall, 0);
   const std::size_t count = c.lessons.size();
   for (std::size_t k = 0; k < count; ++k)
