@@ -103,6 +103,8 @@ void print_summary(const Runner& runner, std::ostream& out) {
       << o.rain_time << ", dynamics clock t = " << o.dynamics_time << "\n"
       << "  events " << o.events << ", triggers " << o.triggered << ", particles moved " << moved
       << " of " << sim.particles().size() << ", left the slope " << o.left << "\n";
+  if (o.removed > 0) out << "  removed by cuts " << o.removed << " (counted among those that left)\n";
+  for (const std::string& line : assets_summary(sim)) out << "  asset " << escape_controls(line) << "\n";
   if (!runner.options().out_dir.empty())
     out << "  outputs in " << escape_controls(runner.options().out_dir.string())
         << "/ (timeseries.csv, events.csv, "

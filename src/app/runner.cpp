@@ -227,6 +227,37 @@ void Runner::note_events() {
     events_noted_ = events.size();
     event_start_noted_ = false;
   }
+  const auto& hits = simulation_->hits();
+  for (; hits_noted_ < hits.size(); ++hits_noted_) {
+    const engine::HitRecord& h = hits[hits_noted_];
+    log(LogLine::Kind::kEvent,
+        "event " + std::to_string(h.event) + " reaches " +
+            simulation_->interventions().assets[static_cast<std::size_t>(h.asset)].name);
+  }
+}
+
+// One line per asset: which avalanches reached it, with how many particles and what energy.
+std::vector<std::string> assets_summary(const engine::Simulation& sim) {
+  std::vector<std::string> lines;
+  const auto& assets = sim.interventions().assets;
+  const auto number = [](double v) { return tui::format_number(v); };
+  const std::string energy = engine::unit_label(sim.params().units, "energy");
+  for (std::size_t a = 0; a < assets.size(); ++a) {
+    std::ostringstream m;
+    m << assets[a].name << ": ";
+    int hits = 0;
+    for (const engine::HitRecord& h : sim.hits()) {
+      if (h.asset != static_cast<int>(a)) continue;
+      const engine::EventRecord& e = sim.events()[static_cast<std::size_t>(h.event)];
+      m << (hits++ == 0 ? "hit by event " : ", event ") << h.event << " (" << h.particles
+        << (h.particles == 1 ? " particle, " : " particles, ") << "KE " << number(h.kinetic_energy)
+        << " " << energy << " on arrival, the event's peak " << number(e.peak_kinetic_energy)
+        << ")";
+    }
+    if (hits == 0) m << "not hit";
+    lines.push_back(m.str());
+  }
+  return lines;
 }
 
 void Runner::handle(const script::StepRequests& requests) {
@@ -446,6 +477,7 @@ void Runner::poll() {
 void Runner::finish(RunStatus status) {
   if (status_ != RunStatus::kRunning) return;
   status_ = status;
+  for (const std::string& line : assets_summary(*simulation_)) log(LogLine::Kind::kInfo, "asset " + line);
   if (!writer_) return;
   write_session();
   try {

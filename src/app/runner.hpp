@@ -62,6 +62,9 @@ enum class RunStatus { kRunning, kCompleted, kInterrupted, kScriptError, kNumeri
 // "running", "completed", "interrupted", "script_error", "numerical_error": run.json's status;
 // the view shows it with spaces for the underscores.
 const char* status_name(RunStatus status);
+// What the run's assets met (docs/classroom.md "Assets at risk"): one line per asset, "NAME: not
+// hit" or "NAME: hit by event E (P particles, KE ... on arrival, the event's peak ...)".
+std::vector<std::string> assets_summary(const engine::Simulation& sim);
 
 // Why the run asks the view to pause.
 enum class PauseRequest { kNone, kScript, kScriptError };
@@ -233,6 +236,7 @@ class Runner {
   std::size_t script_errors_ = 0;   // script errors so far (each paused the run, or ended it)
   std::size_t events_noted_ = 0;    // events already announced in the log
   bool event_start_noted_ = false;
+  std::size_t hits_noted_ = 0;      // asset hits already announced
   std::int64_t start_ns_ = 0;
   struct ExportOutcome {
     std::string summary;             // one line for the screen
