@@ -13,6 +13,7 @@ constexpr std::string_view kRainHelp = "rain intensity up / down (0 .. 8 in step
 constexpr std::string_view kSlopeHelp = "slope angle +1 / -1 deg";
 constexpr std::string_view kRewindHelp = "rewind: to the last snapshot / to before the last avalanche";
 constexpr std::string_view kBookmarkHelp = "bookmark here (b1 ...) / list them; :restore(\"b1\") goes back";
+constexpr std::string_view kBrushHelp = "inspect: brush bigger / smaller";
 constexpr std::string_view kScrollHelp = "log: back / forward a page, oldest / newest (live)";
 constexpr std::array kTable{
     KeyBinding{'q', "q", "quit (the run's files are flushed)", A::kQuit},
@@ -60,6 +61,17 @@ constexpr std::array kTable{
     KeyBinding{'X', "X", "close lane B (its run folder is complete)", A::kCloseLane},
     KeyBinding{'W', "W", "save the run to a snapshot file (rainslide --resume FILE goes on)",
                A::kSaveSnapshot},
+    KeyBinding{'p', "p", "inspect: a cursor (arrows, hjkl, click) and its point's panel / off",
+               A::kInspect},
+    KeyBinding{'c', "c", "inspect: cut the brush's particles (a road cut)", A::kCut},
+    KeyBinding{'m', "m", "inspect: load the brush (one particle mass more each)", A::kLoad},
+    KeyBinding{'d', "d", "inspect: drain the brush (water held at 0.2 of capacity)", A::kDrain},
+    KeyBinding{'g', "g", "inspect: roots on the brush (the slope's cohesion again)", A::kRoots},
+    KeyBinding{'w', "w", "inspect: a wall across the brush's downslope edge", A::kWall},
+    KeyBinding{'u', "u", "inspect: undo the last intervention", A::kUndo},
+    KeyBinding{'H', "H", "inspect: a house (an asset at risk) on the brush", A::kAsset},
+    KeyBinding{')', ")", kBrushHelp, A::kBrushBigger},
+    KeyBinding{'(', "(", kBrushHelp, A::kBrushSmaller},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -60,6 +60,16 @@ enum class Action {
   kFork,           // fork lane B here with the rain switched (on -> off, off -> on)
   kCloseLane,      // end lane B (its folder stays complete)
   kSaveSnapshot,   // a snapshot file of the run now (--resume FILE goes on from there)
+  kInspect,        // inspect mode: a cursor and the panel for its point (tui/inspect.hpp)
+  kCut,            // interventions on the cursor's brush (inspect mode)
+  kLoad,
+  kDrain,
+  kRoots,
+  kWall,
+  kUndo,           // take back the last intervention
+  kAsset,          // place a house on the brush
+  kBrushBigger,
+  kBrushSmaller,
   kRedraw,
   kCommandLine,
 };

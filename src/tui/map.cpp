@@ -167,6 +167,7 @@ void draw_map(CellBuffer& buf, const MapTransform& t, const Snapshot& s, View vi
     const int sx = t.col(s.x[overlay.follow]), sy = t.row(s.y[overlay.follow]);
     if (a.contains(sx, sy)) buf.put(sx, sy, g.follow, {Role::kFollow, kBold | kReverse});
   }
+  draw_hillside(buf, t, s, overlay.inspect, g);  // walls, assets, the brush
 }
 
 std::optional<int> pick_particle(const Snapshot& s, const MapTransform& t, int col, int row) {

@@ -7,6 +7,7 @@
 
 #include "tui/cell_buffer.hpp"
 #include "tui/glyphs.hpp"
+#include "tui/inspect.hpp"
 #include "tui/snapshot.hpp"
 #include "tui/viewport.hpp"
 #include "tui/views.hpp"
@@ -39,6 +40,7 @@ std::vector<MapCell> aggregate(const Snapshot& snapshot, const MapTransform& tra
 struct MapOverlay {
   int follow = -1;                              // particle id, -1: none
   const std::vector<std::pair<Real, Real>>* track = nullptr;  // world points, oldest first
+  const Inspect* inspect = nullptr;  // the cursor and brush (inspect.hpp), drawn when on
 };
 
 // Draws the map into transform.area of buf.

@@ -170,8 +170,24 @@ std::vector<StatusLine> status_lines(const Snapshot& s) {
   add("moving", std::to_string(o.moving) + "  triggered " + std::to_string(o.triggered),
       {o.moving > 0 ? Role::kMovingSlow : Role::kValue, kBold}, 5,
       std::to_string(o.moving) + "  trig. " + std::to_string(o.triggered));
-  add("left", std::to_string(o.left) + "  events " + std::to_string(s.event_count), kValueStyle,
+  // Assets at risk: how many of them an avalanche reached, and how many times.
+  std::string hit;
+  if (!s.assets.empty()) {
+    int reached = 0, hits = 0;
+    for (const int h : s.asset_hits) {
+      reached += h > 0;
+      hits += h;
+    }
+    hit = "  hit " + std::to_string(reached) + "/" + std::to_string(s.assets.size()) +
+          (hits > reached ? " (" + std::to_string(hits) + "x)" : "");
+  }
+  add("left", std::to_string(o.left) + "  events " + std::to_string(s.event_count) + hit,
+      {hit.find("hit 0/") == std::string::npos && !hit.empty() ? Role::kBad : Role::kValue, kBold},
       11);
+  if (!s.interventions.empty() || o.removed > 0)
+    add("interv.", std::to_string(s.interventions.size()) + " in force, cut " +
+                       std::to_string(o.removed) + ", wall " + format_number(s.wall_force),
+        kValueStyle, 13, std::to_string(s.interventions.size()));
   return lines;
 }
 

@@ -167,12 +167,17 @@ Layout draw_screen(CellBuffer& buf, const Snapshot& s, const UiState& ui, Histor
   const ViewScale scale = view_scale(ui.view, s);
   draw_box(buf, layout.map, map_title(ui, s, layout.map.w, g), g,
            map_caption(ui.view, layout.map.w));
-  const MapOverlay overlay{ui.follow, ui.follow >= 0 ? &ui.track : nullptr};
+  const MapOverlay overlay{ui.follow, ui.follow >= 0 ? &ui.track : nullptr, &ui.inspect};
   draw_map(buf, t, s, ui.view, scale, overlay, g);
 
   draw_status(buf, layout.status, s, g);
-  draw_legend(buf, layout.legend, legend(ui.view, s, scale, g, ui.follow >= 0), view_name(ui.view),
-              legend_note(ui.view, s), g);
+  if (ui.inspect.on) {  // the point under the cursor takes the legend's place
+    note_inspect(ui.inspect, s);
+    draw_inspect(buf, layout.legend, ui.inspect, s, g);
+  } else {
+    draw_legend(buf, layout.legend, legend(ui.view, s, scale, g, ui.follow >= 0),
+                view_name(ui.view), legend_note(ui.view, s), g);
+  }
   draw_chart(buf, layout.chart, history, s, g);
   draw_log(buf, layout.log, s.run.log, g, s.run.log_older, s.run.log_newer);
   draw_footer(buf, layout.footer, ui, g);

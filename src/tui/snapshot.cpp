@@ -21,6 +21,7 @@ void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo 
   out.slope_width = params.slope_width;
   out.toe = params.toe;
   out.radius = params.radius;
+  out.mass = params.mass;
   out.grid_spacing = params.grid_spacing;
   out.static_friction_base = simulation.static_friction();
   out.dynamic_friction_base = simulation.dynamic_friction();
@@ -40,9 +41,10 @@ void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo 
   const auto un = static_cast<std::size_t>(n);
   for (auto* v : {&out.x, &out.y, &out.vx, &out.vy, &out.water_ratio, &out.saturation,
                   &out.pore_pressure_ratio, &out.safety, &out.infinite_slope_safety,
-                  &out.static_friction, &out.cohesion})
+                  &out.static_friction, &out.cohesion, &out.driving, &out.resisting})
     v->resize(un);
   out.status.resize(un);
+  out.held.resize(un);
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     out.x[k] = p.x[i];
@@ -55,13 +57,27 @@ void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo 
     out.status[k] = p.status[i];
     if (p.status[i] == engine::ParticleStatus::kLeft) {
       out.safety[k] = out.infinite_slope_safety[k] = out.static_friction[k] = out.cohesion[k] = 0;
+      out.driving[k] = out.resisting[k] = 0;
+      out.held[k] = 0;
       continue;
     }
+    const engine::Simulation::ForceBalance balance = simulation.force_balance(i);
+    out.driving[k] = balance.driving;
+    out.resisting[k] = balance.resisting;
+    out.held[k] = simulation.held_by_wall(i) ? 1 : 0;
     out.safety[k] = simulation.factor_of_safety(i);
     out.infinite_slope_safety[k] = simulation.infinite_slope_factor_of_safety(i);
     out.static_friction[k] = simulation.static_friction_at(i);
     out.cohesion[k] = simulation.cohesion_at(i);
   }
+
+  out.interventions.clear();
+  for (const engine::AppliedIntervention& a : simulation.interventions().applied)
+    out.interventions.push_back(a.what);
+  out.assets = simulation.interventions().assets;
+  out.asset_hits.assign(out.assets.size(), 0);
+  for (const engine::HitRecord& h : simulation.hits()) ++out.asset_hits[static_cast<std::size_t>(h.asset)];
+  out.wall_force = simulation.wall_force();
 
   const engine::Surface& s = simulation.surface();
   out.surface_cell = s.cell;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/interventions.hpp"
 #include "engine/observables.hpp"
 #include "engine/params.hpp"
 #include "engine/particles.hpp"
@@ -44,6 +45,7 @@ struct Snapshot {
   Real slope_length = 0, slope_width = 0;  // [length] the domain [0, L) x [0, W)
   Real toe = -1;                  // [length] start of the runout zone; < 0: none
   Real radius = 0.5;              // [length]
+  Real mass = 1e-4;               // [mass] a particle's dry mass m (params)
   Real grid_spacing = 1;          // [length] initial lattice spacing (density 1 / spacing^2)
   Real static_friction_base = 0;  // mu_s now (Eq. 9, or dry under effective stress), before the
                                   // local friction factor
@@ -71,6 +73,13 @@ struct Snapshot {
   std::vector<Real> static_friction;  // local mu_s
   std::vector<Real> cohesion;      // [force] local c'
   std::vector<engine::ParticleStatus> status;
+  std::vector<Real> driving, resisting;  // [force] |F^(a)| and F^(s) + c' of Eq. 2 (0: left)
+  std::vector<std::uint8_t> held;        // 1: held against a wall's face
+  // Interventions in force and assets at risk (engine/interventions.hpp).
+  std::vector<engine::Intervene> interventions;  // oldest first
+  std::vector<engine::Asset> assets;
+  std::vector<int> asset_hits;  // per asset: the avalanches that reached it
+  Real wall_force = 0;          // [force] what the walls hold now
 
   // The quenched surface fields, row-major with x cells as rows (as engine::Surface).
   Real surface_cell = 1;           // [length]

@@ -156,6 +156,11 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
     return {};
   }
   const MapTransform t = map_transform(ui, s, layout);
+  if (event.key == keys::kMouse && ui.inspect.on) {
+    if (!layout.map.contains(event.mouse_x, event.mouse_y)) return {};
+    place_cursor(ui.inspect, s, t.world_x(event.mouse_x), t.world_y(event.mouse_y));
+    return {};
+  }
   if (event.key == keys::kMouse) {
     const auto pick = pick_particle(s, t, event.mouse_x, event.mouse_y);
     if (!pick) return {Request::kNone, layout.map.contains(event.mouse_x, event.mouse_y) ? "no particle there" : ""};
@@ -175,6 +180,10 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
       case Action::kLogOlder: ui.help_scroll = std::max(ui.help_scroll - page, 0); return {};
       default: ui.help = false; return {};
     }
+  }
+  if (auto reply = inspect_action(ui.inspect, *action, s)) {
+    if (!reply->lua.empty()) return {Request::kRunLua, std::move(reply->lua)};
+    return {Request::kNone, std::move(reply->note)};
   }
   switch (*action) {
     case Action::kQuit: return {Request::kQuit, ""};
@@ -235,6 +244,7 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
     case Action::kSaveSnapshot: return {Request::kSaveSnapshot, ""};
     case Action::kRedraw: return {Request::kRedraw, ""};
     case Action::kCommandLine: ui.command.open(); return {};
+    default: return {};  // the inspect keys, handled above
   }
   return {};
 }

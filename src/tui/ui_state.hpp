@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "tui/inspect.hpp"
 #include "tui/keys.hpp"
 #include "tui/layout.hpp"
 #include "tui/snapshot.hpp"
@@ -59,6 +60,7 @@ struct UiState {
   std::size_t log_scroll = 0;  // log lines hidden below the pane (0: live, the newest shown)
   bool log_expanded = false;   // the big log over the map (L)
   bool lanes = false;          // two lanes on screen (the live loop sets it)
+  Inspect inspect;             // the cursor and its brush (p)
   [[nodiscard]] double speed() const { return kSpeeds[static_cast<std::size_t>(speed_index)]; }
 };
 

@@ -40,7 +40,7 @@ TEST_CASE("cell(x, y) reports the ground, the water and the force balance the en
   CHECK_THROWS_WITH(run.line("cell(40, 1)"), Contains("outside the slope"));
 }
 
-TEST_CASE("roots, add_load, drain, wall and cut act as their commands; undo takes back the last") {
+TEST_CASE("roots, add_load, drain, wall and cut act as their commands, undo takes back the last") {
   Run run(std::string(kQuiet) +
           "roots { x = 0, y = 0, w = 2, h = 4, cohesion = 0.02 }  -- at the top: at the start\n");
   run.steps(1);
