@@ -44,6 +44,7 @@ const Field kStateFields[] = {
     {"triggered", [](const engine::Simulation& s) { return double(s.observables().triggered); }, true},
     {"left", [](const engine::Simulation& s) { return double(s.observables().left); }, true},
     {"on_slope", [](const engine::Simulation& s) { return double(s.observables().on_slope); }, true},
+    {"removed", [](const engine::Simulation& s) { return double(s.observables().removed); }, true},
     {"particles", [](const engine::Simulation& s) { return double(s.particles().size()); }, true},
     {"events", [](const engine::Simulation& s) { return double(s.events().size()); }, true},
     {"mean_speed", [](const engine::Simulation& s) { return s.observables().mean_speed_moving; }},
