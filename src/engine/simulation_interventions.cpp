@@ -151,6 +151,9 @@ void Simulation::undo_intervention() {
         --left_count_;
         --interventions_.removed;
         refresh_mover(i);
+        // The Verlet list knows only the particles on the slope when it was built; one that
+        // comes back is in no pair of it (one that leaves is caught by its validity check).
+        cells_ = CellList{};
       }
       break;
     }

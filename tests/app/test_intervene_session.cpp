@@ -102,7 +102,14 @@ Lesson save_the_village(const std::string& attempt) {
 }  // namespace
 
 TEST_CASE("save the village: left alone the slope fails into it, a drain, a wall and roots save it") {
-  for (const char* attempt : {"drain", "wall", "roots"}) {
+#ifdef RAINSLIDE_SANITIZE_BUILD
+  // Six lanes take some 13 s under the sanitizers: the wall (walls, hits and a fork at once)
+  // runs there, the Release build asserts all three.
+  const auto attempts = {"wall"};
+#else
+  const auto attempts = {"drain", "wall", "roots"};
+#endif
+  for (const char* attempt : attempts) {
     CAPTURE(attempt);
     const Lesson l = save_the_village(attempt);
     const engine::Simulation &a = l.a->simulation(), &b = l.b->simulation();
