@@ -1,6 +1,6 @@
 # The app: the runner loop (shared by the view and headless runs), the CLI and main.
 add_library(rainslide_app_core runner.cpp snapshot.cpp session.cpp snapshot_file.cpp headless.cpp cli.cpp
-  live.cpp sweep.cpp terminal_text.cpp)
+  live.cpp sweep.cpp terminal_text.cpp animate.cpp)
 target_include_directories(rainslide_app_core PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_app_core
   PUBLIC rainslide_engine rainslide_script rainslide_export rainslide_tui

@@ -103,6 +103,12 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
   app.add_option("--frames", run.frame_interval,
                  "write extended-XYZ frames to frames.xyz every this much rain time")
       ->check(finite_positive());
+  app.add_option("--frames-during-events", run.event_frame_interval,
+                 "and, while an avalanche runs, a frame every this much dynamics time (the rain "
+                 "clock stands still then)")
+      ->check(finite_positive());
+  app.add_flag("--vtk", run.vtk,
+               "each frame also as VTK for ParaView: OUT/frames/*.vtp and OUT/frames.pvd");
   app.add_option("--from", run.initial_frames, "start from the last frame of an .xyz file")
       ->check(not_empty() & CLI::ExistingFile);
   app.add_option("--branch-at", request.branch_at,
@@ -116,6 +122,29 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
                  "timeseries row every this many steps without motion (1: every step)")
       ->check(positive_integer())
       ->capture_default_str();
+}
+
+// `rainslide animate RUN_FOLDER`: the options of app/animate.hpp's AnimateRequest.
+CLI::App* add_animate_command(CLI::App& app, AnimateRequest& a) {
+  CLI::App* animate = app.add_subcommand(
+      "animate", "a run folder's frames.xyz as an animated GIF, drawn as the live map (docs/plots.md)");
+  animate->add_option("dir", a.dir, "run folder (written with --frames and/or --frames-during-events)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  animate->add_option("--from", a.from, "first frame at this dynamics time [time] (default: the first)");
+  animate->add_option("--to", a.to, "last frame at this dynamics time [time] (default: the last)");
+  animate->add_option("--fps", a.fps, "GIF frames a second")->check(CLI::Range(1, 100))->capture_default_str();
+  animate->add_option("--view", a.view, "what the map shows: state, water, ru (pore pressure) or fs "
+                                        "(particle factor of safety)")
+      ->check(CLI::IsMember({"state", "water", "ru", "fs"}))
+      ->capture_default_str();
+  animate->add_option("--format", a.format, "gif, or mp4 (needs ffmpeg)")
+      ->check(CLI::IsMember({"gif", "mp4"}))
+      ->capture_default_str();
+  animate->add_option("--out,-o", a.out, "where to write (default DIR/plots)")->check(not_empty());
+  animate->footer("Writes animation[_VIEW].dat + .gp + .gif; gnuplot animation.gp re-renders it,\n"
+                  "gnuplot -e 'term=\"png\"' animation.gp writes one PNG a frame.");
+  return animate;
 }
 
 void split_sets(const std::vector<std::string>& sets, RunOptions& run) {
@@ -156,7 +185,7 @@ void check_resume(const CLI::App& app, const CliRequest& request) {
     if (app.count(option) > 0)
       throw std::invalid_argument(std::string("--resume takes the scenario and its options from ") +
                                   request.resume_file.string() + ": leave out " + option +
-                                  " (--out, --until and --frames may be given)");
+                                  " (--out, --until, --frames and --frames-during-events may be given)");
 }
 
 }  // namespace
@@ -240,6 +269,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
   sweep->add_flag("--collect", sw.collect,
                   "build sweep.csv and the plots from the folders in --out; list the missing points");
 
+  CLI::App* animate = add_animate_command(app, request.animate);
+
   app.add_subcommand("params", "list every parameter with its unit, default and meaning");
   app.require_subcommand(0, 1);
 
@@ -262,6 +293,8 @@ bool parse_command_line(int argc, char** argv, CliRequest& request, int& exit_co
       request.mode = Mode::kPlot;
     } else if (sweep->parsed()) {
       request.mode = Mode::kSweep;
+    } else if (animate->parsed()) {
+      request.mode = Mode::kAnimate;
     } else if (app.got_subcommand("params")) {
       request.mode = Mode::kParams;
     } else {

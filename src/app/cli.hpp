@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/animate.hpp"
 #include "app/runner.hpp"
 #include "app/sweep.hpp"
 
@@ -19,7 +20,7 @@ inline constexpr int kExitNumerical = 4;     // the engine could not integrate a
 inline constexpr int kExitOutput = 5;        // an output folder or file could not be written
 inline constexpr int kExitInterrupted = 130; // Ctrl-C
 
-enum class Mode { kLive, kRun, kPlot, kParams, kSweep };
+enum class Mode { kLive, kRun, kPlot, kParams, kSweep, kAnimate };
 
 struct CliRequest {
   Mode mode = Mode::kLive;
@@ -35,6 +36,7 @@ struct CliRequest {
   bool plot_log_energy = false;                // plot: kinetic energy on a log axis
   std::string plot_clock = "dynamics";         // plot: time axis of the time series
   SweepRequest sweep;                          // sweep: the points and where they go
+  AnimateRequest animate;                      // animate: the folder, the range, the view
   double branch_at = -1;                       // [time] fork a lane B at this rain time; < 0: none
   std::string branch_code;                     // the Lua line lane B runs there
 };

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/animate.hpp"
 #include "app/snapshot_file.hpp"
 #include "tui/history.hpp"
 #include "tui/lanes.hpp"
@@ -433,6 +434,7 @@ class LiveLoop {
       case tui::Request::kFork: fork_rain_switched(); break;
       case tui::Request::kCloseLane: close_lane_b("closed"); break;
       case tui::Request::kSaveSnapshot: save_snapshot(); break;
+      case tui::Request::kSaveClip: save_clip(); break;
       case tui::Request::kRunLua:
         note(tui::LogEntry::Kind::kScript, ":" + r.text);
         // Both lanes run it: after a fork the one difference between them stays the branch.
@@ -698,6 +700,7 @@ class LiveLoop {
     const auto& o = runner_->simulation().observables();
     // The future after the restored step is rewritten: forget what the view kept of it.
     history_.truncate(o.dynamics_time);
+    clip_.clear();
     while (!ring_.empty() && ring_.back().step > o.step) ring_.pop_back();
     while (!event_steps_.empty() && event_steps_.back() > o.step) event_steps_.pop_back();
     next_ring_time_ = ring_.empty() ? 0 : ring_.back().dynamics_time + kRingInterval;
@@ -722,6 +725,21 @@ class LiveLoop {
     } catch (const std::exception& e) {
       note(tui::LogEntry::Kind::kError, std::string("save failed, the run goes on: ") + e.what());
     }
+  }
+
+  // G: the map's last seconds as a GIF (app/animate.hpp), in the view's view where a frame
+  // carries its data (the state view otherwise).
+  void save_clip() {
+    const tui::Snapshot& s = snapshot_;
+    AnimationRun run{s.run.scenario, s.run.seed, s.slope_length, s.slope_width, s.toe, s.radius,
+                     s.has_water_capacity, {}, {}};
+    const auto view = ui_.view == tui::View::kWater          ? AnimationView::kWater
+                      : ui_.view == tui::View::kPorePressure ? AnimationView::kPorePressure
+                      : ui_.view == tui::View::kSafety       ? AnimationView::kSafety
+                                                             : AnimationView::kState;
+    note(tui::LogEntry::Kind::kInfo,
+         clip_.save(runner_->options().out_dir, "clip_step" + std::to_string(s.observables.step),
+                    view, run));
   }
 
   void export_now() {
@@ -772,6 +790,7 @@ class LiveLoop {
       runner_log_seen_ = 0;
       finished_ = false;
       history_.clear();
+      clip_.clear();
       tui::set_follow(ui_, -1);
       ring_.clear();
       event_steps_.clear();
@@ -811,6 +830,9 @@ class LiveLoop {
     info.log_older = begin - log_.first();
     info.log_newer = ui_.log_scroll;
     tui::fill_snapshot(snapshot_, runner_->simulation(), std::move(info));
+    clip_.offer(snapshot_, Clock::now());
+    if (const auto done = clip_.poll())
+      note(done->ok ? tui::LogEntry::Kind::kInfo : tui::LogEntry::Kind::kError, done->message);
 
     const int w = terminal_.width(), h = terminal_.height();
     if (buffer_.width() != w || buffer_.height() != h) buffer_.resize(w, h);
@@ -865,6 +887,7 @@ class LiveLoop {
   std::vector<std::int64_t> event_steps_;  // the step in which each event seen so far started
   std::string rewinding_;              // the header's state while a rewind or a fork replays
   std::optional<LaneB> lane_b_;
+  ClipRing clip_;                      // the map's last seconds, for G
   bool branch_done_ = false;           // the --branch-at fork happened (or A ended first)
   std::optional<std::filesystem::file_time_type> watched_mtime_;
   Clock::time_point rate_start_ = Clock::now();

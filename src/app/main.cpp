@@ -1,4 +1,4 @@
-// rainslide: the live view, `run` (headless), `plot` (re-plot run folders), `params`.
+// rainslide: the live view, `run` (headless), `plot` (re-plot run folders), `animate`, `params`.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "app/animate.hpp"
 #include "app/cli.hpp"
 #include "app/headless.hpp"
 #include "app/live.hpp"
@@ -146,6 +147,7 @@ int main(int argc, char** argv) {
   switch (request.mode) {
     case app::Mode::kParams: return print_params();
     case app::Mode::kPlot: return plot_folders(request);
+    case app::Mode::kAnimate: return app::run_animate_command(request.animate, std::cout, std::cerr);
     case app::Mode::kSweep:
       request.sweep.lua_dir = request.run.lua_dir;
       return app::run_sweep_command(request.sweep, std::cout, std::cerr);

@@ -120,7 +120,11 @@ Runner::Runner(RunOptions options, bool replaying)
     simulation_ = std::make_unique<engine::Simulation>(params);
   if (!options_.out_dir.empty()) {
     exporter::RunWriterConfig info{options_.scenario, options_.version,       until_,
-                                   options_.quiet_stride, options_.frame_interval, reading_};
+                                   options_.quiet_stride, options_.frame_interval, reading_,
+                                   options_.event_frame_interval, options_.vtk};
+    if (info.vtk && !(info.frame_interval > 0) && !(info.event_frame_interval > 0))
+      throw std::invalid_argument("--vtk writes the frames as VTK too: give --frames T and/or "
+                                  "--frames-during-events DT");
     writer_ = std::make_unique<exporter::RunWriter>(options_.out_dir, info, *simulation_);
     log_file_.open(options_.out_dir / "log.txt");
   }

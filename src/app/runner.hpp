@@ -37,6 +37,9 @@ struct RunOptions {
   std::string reading;                // overrides the scenario's reading of the paper; "": its own
   std::vector<std::pair<std::string, std::string>> overrides;  // --set key=value, in order
   double frame_interval = -1;         // [time] extended-XYZ frames every this; < 0: none
+  double event_frame_interval = -1;   // [time] and every this on the dynamics clock while an
+                                      // event runs (--frames-during-events); < 0: none
+  bool vtk = false;                   // each frame also as VTK (frames/*.vtp, frames.pvd)
   int quiet_stride = 10;              // write a timeseries row every this many quiet steps
                                       // (steps with motion or triggers are always written)
   std::filesystem::path initial_frames;  // start from the last frame of this .xyz instead

@@ -125,6 +125,8 @@ std::string session_lua(const Runner& runner) {
   if (o.until > 0) out << "  horizon = " << lua_number(o.until) << ",\n";
   if (o.dynamics_limit > 0) out << "  dynamics_limit = " << lua_number(o.dynamics_limit) << ",\n";
   if (o.frame_interval > 0) out << "  frames = " << lua_number(o.frame_interval) << ",\n";
+  if (o.event_frame_interval > 0)
+    out << "  frames_during_events = " << lua_number(o.event_frame_interval) << ",\n";
   out << "  quiet_stride = " << o.quiet_stride << ",\n";
   if (!o.initial_frames.empty()) out << "  from = " << lua_quoted(o.initial_frames.string()) << ",\n";
   // The live view's policy decides the data once a callback fails: it goes on without it.
@@ -147,6 +149,7 @@ RunOptions session_options(RunOptions options, const script::Session& s) {
   if (!(options.until > 0)) o.until = s.horizon;
   if (!(options.dynamics_limit > 0)) o.dynamics_limit = s.dynamics_limit;
   if (!(options.frame_interval > 0)) o.frame_interval = s.frame_interval;
+  if (!(options.event_frame_interval > 0)) o.event_frame_interval = s.event_frame_interval;
   o.quiet_stride = s.quiet_stride;
   if (options.initial_frames.empty()) o.initial_frames = s.initial_frames;
   o.script_errors_pause = options.script_errors_pause || s.script_errors_pause;

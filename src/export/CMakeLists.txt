@@ -15,10 +15,12 @@ add_library(rainslide_export
   plots_aftershocks.cpp
   plots.cpp
   sweep_summary.cpp
+  animate.cpp
   # --- run writer side ---
   run_writer.cpp
   folder_lock.cpp
   xyz.cpp
+  vtk.cpp
 )
 target_include_directories(rainslide_export PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_export

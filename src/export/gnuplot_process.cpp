@@ -63,26 +63,32 @@ std::optional<fs::path> find_gnuplot() {
   return find_program("gnuplot", path ? path : "/usr/local/bin:/usr/bin:/bin");
 }
 
-GnuplotRun run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& script,
-                       std::chrono::milliseconds timeout) {
+namespace {
+
+// `name` is what the messages call the program ("gnuplot" for any gnuplot executable).
+GnuplotRun run_named(const fs::path& program, const std::string& name, const fs::path& dir,
+                     const std::vector<std::string>& args, std::chrono::milliseconds timeout) {
   GnuplotRun result;
-  if (!is_executable_file(gnuplot)) {
-    result.error = "gnuplot executable '" + gnuplot.string() + "' not found or not executable";
+  // The messages name what ran on what: "gnuplot ... on x.gp".
+  const std::string script = args.empty() ? std::string() : args.back();
+  if (!is_executable_file(program)) {
+    result.error = name + " executable '" + program.string() + "' not found or not executable";
     return result;
   }
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0) {
-    result.error = std::string("cannot create a pipe for gnuplot: ") + std::strerror(errno);
+    result.error = std::string("cannot create a pipe for " + name + ": ") + std::strerror(errno);
     return result;
   }
   Fd read_end(fds[0]), write_end(fds[1]);
   // Everything the child needs is prepared before fork: after it, only async-signal-safe calls.
-  const std::string exe = gnuplot.string(), cwd = dir.string();
-  std::vector<char*> argv = {const_cast<char*>("gnuplot"), const_cast<char*>(script.c_str()),
-                             nullptr};
+  const std::string exe = program.string(), cwd = dir.string();
+  std::vector<char*> argv = {const_cast<char*>(name.c_str())};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   const pid_t pid = ::fork();
   if (pid < 0) {
-    result.error = std::string("cannot start gnuplot: fork failed: ") + std::strerror(errno);
+    result.error = std::string("cannot start " + name + ": fork failed: ") + std::strerror(errno);
     return result;
   }
   if (pid == 0) {
@@ -122,7 +128,7 @@ GnuplotRun run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   if (timed_out) {
-    result.error = "gnuplot did not finish " + script + " within " +
+    result.error = name + " did not finish " + script + " within " +
                    std::to_string(timeout.count()) + " ms and was stopped";
   } else if (WIFEXITED(status)) {
     result.exit_status = WEXITSTATUS(status);
@@ -133,14 +139,26 @@ GnuplotRun run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::
     } else if (result.exit_status == 126) {
       result.error = "could not enter folder '" + cwd + "'";
     } else {
-      result.error = "gnuplot failed on " + script + " (exit status " +
+      result.error = name + " failed on " + script + " (exit status " +
                      std::to_string(result.exit_status) + ")";
     }
   } else if (WIFSIGNALED(status)) {
-    result.error = "gnuplot was killed by signal " + std::to_string(WTERMSIG(status)) + " on " +
+    result.error = name + " was killed by signal " + std::to_string(WTERMSIG(status)) + " on " +
                    script;
   }
   return result;
+}
+
+}  // namespace
+
+GnuplotRun run_program(const fs::path& program, const fs::path& dir,
+                       const std::vector<std::string>& args, std::chrono::milliseconds timeout) {
+  return run_named(program, program.filename().string(), dir, args, timeout);
+}
+
+GnuplotRun run_gnuplot(const fs::path& gnuplot, const fs::path& dir, const std::string& script,
+                       std::chrono::milliseconds timeout) {
+  return run_named(gnuplot, "gnuplot", dir, {script}, timeout);
 }
 
 }  // namespace rainslide::exporter

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rainslide::exporter {
 
@@ -26,6 +27,9 @@ struct GnuplotRun {
 // Runs `gnuplot SCRIPT` with `dir` as the working directory (scripts name their data files
 // relative to their own folder). Never throws for a missing or failing gnuplot: the reason is in
 // the result. A run longer than `timeout` is killed.
+// The same for any program with its arguments (ffmpeg for a video); messages name the program.
+GnuplotRun run_program(const std::filesystem::path& program, const std::filesystem::path& dir,
+                       const std::vector<std::string>& args, std::chrono::milliseconds timeout);
 GnuplotRun run_gnuplot(const std::filesystem::path& gnuplot, const std::filesystem::path& dir,
                        const std::string& script, std::chrono::milliseconds timeout);
 

@@ -3,7 +3,9 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -111,9 +113,14 @@ RunWriter::RunWriter(const std::filesystem::path& dir, RunWriterConfig info, con
   timeseries_ << schema::header(schema::timeseries::kColumns);
   events_ << schema::header(schema::events::kColumns);
   triggers_ << schema::header(schema::triggers::kColumns);
-  if (info_.frame_interval > 0) {
+  if (info_.frame_interval > 0 || info_.event_frame_interval > 0) {
     frames_ = open_file(dir_ / "frames.xyz");
     next_frame_ = sim.observables().rain_time;
+    if (info_.vtk) {
+      std::filesystem::create_directories(dir_ / "frames", ec);
+      if (ec)
+        throw OutputError("cannot create " + (dir_ / "frames").string() + ": " + ec.message());
+    }
   }
   initial_params_ = sim.params();
   x0_ = sim.particles().x;
@@ -157,10 +164,7 @@ void RunWriter::write_step(const engine::Simulation& sim) {
   const auto& events = sim.events();
   for (; events_written_ < events.size() && !events[events_written_].ongoing(); ++events_written_)
     put_event(events_, events[events_written_]);
-  if (frames_.is_open() && o.rain_time + 1e-9 >= next_frame_) {
-    write_frame(sim);
-    next_frame_ += info_.frame_interval;
-  }
+  if (frames_.is_open()) write_due_frame(sim);
   // A row that did not fit the buffer went to the file just now: a failure shows here at once.
   check(timeseries_, "timeseries.csv");
   check(triggers_, "triggers.csv");
@@ -169,8 +173,44 @@ void RunWriter::write_step(const engine::Simulation& sim) {
   if (now_ns() - last_flush_ns_ > 1'000'000'000) flush();
 }
 
+void RunWriter::write_due_frame(const engine::Simulation& sim) {
+  const auto& o = sim.observables();
+  bool due = false;
+  if (o.step == 0 || (info_.frame_interval > 0 && o.rain_time + 1e-9 >= next_frame_)) {
+    due = true;
+    // The next one a whole interval on, even after a long event held the rain clock.
+    while (next_frame_ <= o.rain_time + 1e-9)
+      next_frame_ += info_.frame_interval > 0 ? info_.frame_interval
+                                         : std::numeric_limits<double>::infinity();
+  }
+  // During an event the rain clock stands still: frames on the dynamics clock, from the step
+  // the event starts, so the animation shows the slide itself.
+  const auto& events = sim.events();
+  const bool running = !events.empty() && events.back().ongoing();
+  if (info_.event_frame_interval > 0 && running) {
+    if (framed_event_ < events.size()) {  // its first step
+      framed_event_ = events.size();
+      next_event_frame_ = o.dynamics_time;
+    }
+    if (o.dynamics_time + 1e-9 >= next_event_frame_) {
+      due = true;
+      while (next_event_frame_ <= o.dynamics_time + 1e-9)
+        next_event_frame_ += info_.event_frame_interval;
+    }
+  }
+  if (due) write_frame(sim);
+}
+
 void RunWriter::write_frame(const engine::Simulation& sim) {
   write_xyz_frame(frames_, sim, info_.scenario);
+  if (!info_.vtk) return;
+  char name[40];
+  std::snprintf(name, sizeof name, "frames/frame_%06zu.vtp", vtk_frames_.size());
+  std::ostringstream vtp;
+  write_vtp(vtp, sim);
+  write_whole(dir_ / name, vtp.str());
+  vtk_frames_.push_back({sim.observables().dynamics_time, name});
+  pvd_stale_ = true;
 }
 
 void RunWriter::flush() {
@@ -188,6 +228,16 @@ void RunWriter::flush() {
       errno = 0;
       stream->flush();
       check(*stream, name);
+    } catch (const OutputError& error) {
+      if (failure.empty()) failure = error.what();
+    }
+  }
+  if (pvd_stale_) {
+    try {
+      std::ostringstream pvd;
+      write_pvd(pvd, vtk_frames_);
+      write_whole(dir_ / "frames.pvd", pvd.str());
+      pvd_stale_ = false;
     } catch (const OutputError& error) {
       if (failure.empty()) failure = error.what();
     }

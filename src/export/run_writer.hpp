@@ -7,9 +7,11 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "engine/simulation.hpp"
 #include "export/folder_lock.hpp"
+#include "export/vtk.hpp"
 
 namespace rainslide::exporter {
 
@@ -28,6 +30,9 @@ struct RunWriterConfig {
   double frame_interval = -1;      // [time] frames.xyz every this (rain clock); < 0: no frames
   std::string reading;             // how the paper's numbers are read ("effective", "paper", ...);
                                    // run.json's "reading", left out when empty
+  double event_frame_interval = -1;  // [time] also every this on the dynamics clock while an
+                                     // event runs (the rain clock stands still); < 0: none
+  bool vtk = false;                  // each frame also as VTK (frames/*.vtp + frames.pvd)
 };
 
 // Files (CSV with a header row; columns in docs/plots.md "The run folder"):
@@ -35,7 +40,11 @@ struct RunWriterConfig {
 //   events.csv      one row per finished event, appended as it ends (ongoing ones at finish())
 //   triggers.csv    every static -> dynamic transition, appended as it happens
 //   particles.csv   final state with initial positions, saturation and r_u (written by finish())
-//   frames.xyz      extended XYZ frames (optional)
+//   frames.xyz      extended XYZ frames (optional): the first step, then every frame_interval of
+//                   rain time, and while an event runs every event_frame_interval of dynamics
+//                   time from the event's start
+//   frames.pvd      with vtk: each frame also as frames/frame_NNNNNN.vtp (VTK XML PolyData),
+//                   frames.pvd lists them with their dynamics time (rewritten at each flush)
 //   run.json        every parameter, seed, version, reading, units, status, wall time (at start
 //                   and at finish())
 // Rows are flushed about once a second of wall time, so an interrupted run keeps what it computed;
@@ -63,6 +72,7 @@ class RunWriter {
   void write_run_json(const engine::Simulation& sim, const std::string& status,
                       const std::string& message, double wall_seconds);
   void write_frame(const engine::Simulation& sim);
+  void write_due_frame(const engine::Simulation& sim);  // frames.xyz when a frame falls due
   // Throws OutputError naming `file` when `stream` failed (checked after each flush).
   void check(const std::ofstream& stream, const char* file);
 
@@ -76,8 +86,12 @@ class RunWriter {
   std::int64_t quiet_since_row_ = 0;
   std::int64_t last_triggered_ = 0;
   double next_frame_ = 0;
+  double next_event_frame_ = 0;   // [time] dynamics clock
+  std::size_t framed_event_ = 0;  // events whose frames have begun (the one running included)
   std::int64_t last_flush_ns_ = 0;
   std::map<std::string, std::string> failures_;  // file -> its first write failure
+  std::vector<PvdEntry> vtk_frames_;  // what frames.pvd lists (a short line a frame)
+  bool pvd_stale_ = false;
 };
 
 }  // namespace rainslide::exporter

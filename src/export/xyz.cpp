@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -43,11 +44,11 @@ void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std
   out << o.on_slope << '\n';
   out << "Lattice=\"" << params.slope_length << " 0 0 0 " << params.slope_width
       << " 0 0 0 1\" Properties=species:S:1:id:I:1:pos:R:3:velo:R:3:force:R:3:mass:R:1:"
-         "water:R:1:moving:I:1:saturation:R:1:pore_pressure_ratio:R:1 Time=";
+         "water:R:1:moving:I:1:saturation:R:1:pore_pressure_ratio:R:1:safety:R:1 Time=";
   put_number(out, o.dynamics_time);
   out << " rain_time=";
   put_number(out, o.rain_time);
-  out << " step=" << o.step << " scenario=";
+  out << " step=" << o.step << " events=" << sim.events().size() << " scenario=";
   put_quoted(out, scenario);
   out << " seed=" << params.seed << " pbc=\""
       << (params.downslope == engine::DownslopeBoundary::kPeriodic ? 'T' : 'F') << ' '
@@ -62,7 +63,8 @@ void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std
       put_number(out, v);
     }
     out << ' ' << (p.status[i] == engine::ParticleStatus::kMoving ? 1 : 0);
-    for (double v : {sim.saturation_at(i), p.pore_pressure_ratio[i]}) {
+    // safety: Eq. 2's factor of safety, "inf" where nothing drives (flat ground).
+    for (double v : {sim.saturation_at(i), p.pore_pressure_ratio[i], sim.factor_of_safety(i)}) {
       out << ' ';
       put_number(out, v);
     }
@@ -407,6 +409,123 @@ engine::Particles read_start_frame(const std::filesystem::path& file, const engi
   XyzFrame frame = read_last_xyz_frame(in, file.string(), params.mass, warnings);
   check_frame_box(frame, params, file.string());
   return std::move(frame.particles);
+}
+
+XyzFrameReader::XyzFrameReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+
+bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warnings) {
+  std::string line;
+  const auto where = [&] { return name_ + ":" + std::to_string(line_) + ": "; };
+  const auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
+  // A frame cut short by the end of the input (a run still writing, or killed mid-write) ends
+  // the reading with a warning; the frames before it stand.
+  const auto torn = [&](const std::string& why) {
+    if (!in_.eof()) fail(why);
+    if (warnings) warnings->push_back(where() + why + ": the last frame is incomplete, left out");
+    return false;
+  };
+  do {
+    if (!std::getline(in_, line)) return false;
+    ++line_;
+  } while (line.find_first_not_of(" \t\r") == std::string::npos);
+  long count = 0;
+  try {
+    std::size_t used = 0;
+    count = std::stol(line, &used);
+    if (line.find_first_not_of(" \t\r", used) != std::string::npos) throw std::invalid_argument("");
+  } catch (const std::exception&) {
+    fail("expected the particle count of a frame, not '" + line.substr(0, 40) + "'");
+  }
+  if (count < 0) fail("negative particle count");
+  try {
+    engine::check_particle_count(count, "the frame's particle count");
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  if (!std::getline(in_, line)) return torn("missing comment line");
+  ++line_;
+  std::vector<XyzParticle> storage = std::move(frame.particles);  // reused: no allocation per frame
+  storage.clear();
+  frame = XyzFrameData{};
+  frame.particles = std::move(storage);
+  frame.comment_line = line_;
+  PropertyColumns columns;
+  try {
+    const auto pairs = comment_pairs(line);
+    const auto spec = pairs.find("Properties");
+    columns = parse_properties(spec == pairs.end() ? "species:S:1:pos:R:3" : spec->second);
+    frame.box = parse_box(pairs);
+    const auto real = [&](const char* key, double& out) {
+      const auto it = pairs.find(key);
+      if (it == pairs.end()) return;
+      const auto v = numbers(it->second, 1);
+      if (!v) fail(std::string(key) + "=" + it->second + " is not a finite number");
+      out = v->front();
+    };
+    real("Time", frame.time);
+    real("rain_time", frame.rain_time);
+    double events = -1;
+    real("events", events);
+    frame.events = static_cast<long>(events);
+  } catch (const std::invalid_argument& e) {
+    if (std::string_view(e.what()).starts_with(name_)) throw;
+    fail(e.what());
+  }
+  const auto* pos = columns.find("pos");
+  if (!pos || pos->count < 2) fail("Properties has no pos of 2 or 3 components");
+  const auto* id = columns.find("id");
+  const auto* velo = columns.find("velo");
+  const auto* mass = columns.find("mass");
+  const auto* water = columns.find("water");
+  const auto* moving = columns.find("moving");
+  const auto* saturation = columns.find("saturation");
+  const auto* pressure = columns.find("pore_pressure_ratio");
+  const auto* safety = columns.find("safety");
+  frame.has_safety = safety != nullptr;
+  frame.has_saturation = saturation != nullptr;
+  frame.particles.reserve(static_cast<std::size_t>(count));
+  std::vector<std::string> fields;
+  for (long k = 0; k < count; ++k) {
+    if (!std::getline(in_, line) || in_.eof()) {
+      line_ += in_.eof() && !line.empty();
+      return torn("frame ends early");
+    }
+    ++line_;
+    std::istringstream words(line);
+    fields.clear();
+    for (std::string w; words >> w;) fields.push_back(std::move(w));
+    if (fields.size() < columns.fields)
+      fail("malformed particle line: " + std::to_string(fields.size()) +
+           " fields, Properties names " + std::to_string(columns.fields));
+    // Values as written: "inf" is a factor of safety where nothing drives, so only NaN and
+    // what does not parse are refused.
+    const auto value = [&](const PropertyColumns::Slot* slot, std::size_t component,
+                           double fallback) {
+      if (!slot || component >= slot->count) return fallback;
+      const std::string& f = fields[slot->first + component];
+      double v = 0;
+      const auto result = std::from_chars(f.data(), f.data() + f.size(), v);
+      if (result.ec != std::errc() || result.ptr != f.data() + f.size() || std::isnan(v))
+        fail("malformed particle line: '" + f + "' is not a number");
+      return v;
+    };
+    XyzParticle p;
+    p.id = static_cast<long>(value(id, 0, static_cast<double>(k)));
+    p.x = value(pos, 0, 0);
+    p.y = value(pos, 1, 0);
+    p.vx = value(velo, 0, 0);
+    p.vy = value(velo, 1, 0);
+    p.mass = value(mass, 0, 0);
+    p.water = value(water, 0, 0);
+    p.saturation = value(saturation, 0, 0);
+    p.pore_pressure_ratio = value(pressure, 0, 0);
+    p.safety = value(safety, 0, std::numeric_limits<double>::quiet_NaN());
+    p.moving = value(moving, 0, 0) != 0;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.vx) || !std::isfinite(p.vy))
+      throw engine::NumericalError(where() + "a position or velocity is not a finite number");
+    frame.particles.push_back(p);
+  }
+  return true;
 }
 
 }  // namespace rainslide::exporter

@@ -13,9 +13,10 @@
 
 namespace rainslide::exporter {
 
-// One frame of the particles on the slope: species, id, pos, velo, force, mass, water, moving.
+// One frame of the particles on the slope: species, id, pos, velo, force, mass, water, moving,
+// saturation, pore_pressure_ratio, safety (Eq. 2's factor of safety; inf where nothing drives).
 // The comment line carries the lattice (slope length x width), pbc (downslope, lateral, z),
-// both clocks, scenario and seed.
+// both clocks (Time= is the dynamics clock), the step, the events so far, scenario and seed.
 void write_xyz_frame(std::ostream& out, const engine::Simulation& sim, const std::string& scenario);
 
 // The slope a frame declares on its comment line. Lattice="L 0 0 0 W 0 c1 c2 c3" is the slope's
@@ -54,5 +55,39 @@ engine::Particles read_start_frame(const std::filesystem::path& file, const engi
                                    std::vector<std::string>* warnings = nullptr);
 // The check read_start_frame makes of the frame's box (`name` stands for its file).
 void check_frame_box(const XyzFrame& frame, const engine::Params& params, const std::string& name);
+
+// One particle of a frame as XyzFrameReader reads it: what the frame does not carry is 0
+// (safety: NaN).
+struct XyzParticle {
+  long id = 0;  // the id property, or the place in the frame
+  double x = 0, y = 0, vx = 0, vy = 0;
+  double mass = 0, water = 0, saturation = 0, pore_pressure_ratio = 0, safety = 0;
+  bool moving = false;
+};
+
+struct XyzFrameData {
+  double time = -1;       // [time] Time=, the dynamics clock; -1 when absent
+  double rain_time = -1;  // [time] rain_time=; -1 when absent
+  long events = -1;       // events= (events so far, the one running included); -1 when absent
+  XyzBox box;
+  bool has_safety = false, has_saturation = false;
+  std::vector<XyzParticle> particles;
+  long comment_line = 0;
+};
+
+// Reads an extended XYZ file one frame at a time, so a whole run's frames are never in memory.
+// Errors as read_last_xyz_frame; a last frame cut short by the end of the input ends the
+// reading (next() false) with a "NAME:LINE: ..." line in `warnings`.
+class XyzFrameReader {
+ public:
+  XyzFrameReader(std::istream& in, std::string name);
+  // The next whole frame into `frame`; false at the end of the input.
+  bool next(XyzFrameData& frame, std::vector<std::string>* warnings = nullptr);
+
+ private:
+  std::istream& in_;
+  std::string name_;
+  long line_ = 0;
+};
 
 }  // namespace rainslide::exporter

@@ -229,6 +229,7 @@ Session read_session(const Node& table) {
   s.horizon = f.number("horizon", -1);
   s.dynamics_limit = f.number("dynamics_limit", -1);
   s.frame_interval = f.number("frames", -1);
+  s.event_frame_interval = f.number("frames_during_events", -1);
   if (f.find("quiet_stride"))
     s.quiet_stride = static_cast<int>(std::min<std::int64_t>(f.whole("quiet_stride", 1), 1 << 30));
   s.initial_frames = f.text("from");

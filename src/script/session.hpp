@@ -33,6 +33,7 @@ struct Session {
   double horizon = -1;                  // [time] --until; < 0: the scenario's own
   double dynamics_limit = -1;           // [time] < 0: automatic
   double frame_interval = -1;           // [time] --frames; < 0: none
+  double event_frame_interval = -1;     // [time] --frames-during-events; < 0: none
   int quiet_stride = 10;                // --quiet-stride
   std::string initial_frames;           // --from, or ""
   bool script_errors_pause = false;     // a failing callback was disabled and the run went on

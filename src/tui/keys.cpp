@@ -60,6 +60,8 @@ constexpr std::array kTable{
     KeyBinding{'X', "X", "close lane B (its run folder is complete)", A::kCloseLane},
     KeyBinding{'W', "W", "save the run to a snapshot file (rainslide --resume FILE goes on)",
                A::kSaveSnapshot},
+    KeyBinding{'G', "G", "save the last seconds of the map as a GIF into the run folder",
+               A::kSaveClip},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -60,6 +60,7 @@ enum class Action {
   kFork,           // fork lane B here with the rain switched (on -> off, off -> on)
   kCloseLane,      // end lane B (its folder stays complete)
   kSaveSnapshot,   // a snapshot file of the run now (--resume FILE goes on from there)
+  kSaveClip,       // the last seconds of the map as an animated GIF into the run's folder
   kRedraw,
   kCommandLine,
 };

@@ -233,6 +233,7 @@ Response handle_input(UiState& ui, const InputEvent& event, const Snapshot& s, c
     case Action::kFork: return {Request::kFork, ""};
     case Action::kCloseLane: return {Request::kCloseLane, ""};
     case Action::kSaveSnapshot: return {Request::kSaveSnapshot, ""};
+    case Action::kSaveClip: return {Request::kSaveClip, ""};
     case Action::kRedraw: return {Request::kRedraw, ""};
     case Action::kCommandLine: ui.command.open(); return {};
   }

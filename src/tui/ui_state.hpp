@@ -87,6 +87,7 @@ enum class Request {
   kFork,         // the live loop forks lane B with the rain switched
   kCloseLane,
   kSaveSnapshot,   // the live loop writes a snapshot file into the run's folder
+  kSaveClip,       // ... an animated GIF of the last seconds of the map
   kRunLua,       // response.text holds the code
   kSpeedChanged, // the loop resets its "behind" reckoning
   kPauseChanged,
