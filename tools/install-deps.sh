@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config libeigen3-dev liblua5.4-dev libncurses-dev catch2
           libgnuplot-iostream-dev libboost-iostreams-dev libboost-filesystem-dev gnuplot-nox
-          libcli11-dev nlohmann-json3-dev tmux parallel)
+          libcli11-dev nlohmann-json3-dev tmux parallel python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

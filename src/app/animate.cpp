@@ -196,6 +196,16 @@ void classify_frame(const exporter::XyzFrameData& frame, AnimationView view,
   }
 }
 
+AnimationRun clip_run(const tui::Snapshot& s) {
+  AnimationRun run{s.run.scenario, s.run.seed, s.slope_length, s.slope_width, s.toe, s.radius,
+                   s.has_water_capacity, {}, {}};
+  if (s.units == engine::Units::kCgs) {  // model units go without a label
+    run.length_unit = engine::unit_label(s.units, "length");
+    run.time_unit = engine::unit_label(s.units, "time");
+  }
+  return run;
+}
+
 exporter::XyzFrameData frame_of(const tui::Snapshot& s) {
   exporter::XyzFrameData f;
   f.time = s.observables.dynamics_time;

@@ -49,6 +49,8 @@ exporter::AnimationConfig animation_config(AnimationView view, const AnimationRu
 // draws arrows).
 void classify_frame(const exporter::XyzFrameData& frame, AnimationView view,
                     const AnimationRun& run, exporter::AnimationFrame& out);
+// What a live-view snapshot says of its run.
+AnimationRun clip_run(const tui::Snapshot& snapshot);
 // A live-view snapshot as a frame (what the GIF key keeps).
 exporter::XyzFrameData frame_of(const tui::Snapshot& snapshot);
 

@@ -731,15 +731,13 @@ class LiveLoop {
   // carries its data (the state view otherwise).
   void save_clip() {
     const tui::Snapshot& s = snapshot_;
-    AnimationRun run{s.run.scenario, s.run.seed, s.slope_length, s.slope_width, s.toe, s.radius,
-                     s.has_water_capacity, {}, {}};
     const auto view = ui_.view == tui::View::kWater          ? AnimationView::kWater
                       : ui_.view == tui::View::kPorePressure ? AnimationView::kPorePressure
                       : ui_.view == tui::View::kSafety       ? AnimationView::kSafety
                                                              : AnimationView::kState;
     note(tui::LogEntry::Kind::kInfo,
          clip_.save(runner_->options().out_dir, "clip_step" + std::to_string(s.observables.step),
-                    view, run));
+                    view, clip_run(s)));
   }
 
   void export_now() {

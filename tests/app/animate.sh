@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# rainslide animate and --vtk from the command line: the GIF's frames counted by walking its
+# blocks in Python, the VTK files read with Python's xml.etree (independent of our writer),
+# the mp4 path with and without ffmpeg, and the errors. Usage: animate.sh RAINSLIDE
+set -uo pipefail
+bin=$(realpath "$1")
+command -v python3 >/dev/null || { echo "python3 missing (tools/install-deps.sh installs it)"; exit 77; }
+command -v gnuplot >/dev/null || { echo "gnuplot missing (tools/install-deps.sh installs it)"; exit 77; }
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK" || exit 1
+source "$(dirname "$0")/expect.sh"
+
+small="--set grid_nx=8 --set grid_ny=8 --set slope_length=20 --set slope_width=8 --set rain_rate=0.2
+       --set slope_angle=34 --set friction_spread=0.3 --set infiltration_lag=0"
+# shellcheck disable=SC2086
+expect 0 "" -- "$bin" run sim1 --until 3 --out r $small --frames 1 --frames-during-events 0.25 --vtk --quiet
+
+# Python reads the files on its own: frames.xyz's Time= per frame, a GIF's image descriptors.
+cat > check.py <<'EOF'
+import sys, re, xml.etree.ElementTree as ET
+
+def frames(path):
+    out = []
+    with open(path) as f:
+        while True:
+            line = f.readline()
+            if not line:
+                return out
+            n = int(line)
+            comment = f.readline()
+            t = float(re.search(r" Time=(\S+)", comment).group(1))
+            ids = [int(f.readline().split()[1]) for _ in range(n)]
+            out.append((t, ids))
+
+def gif(path):
+    b = open(path, "rb").read()
+    assert b[:6] == b"GIF89a", "not GIF89a"
+    i = 13
+    if b[10] & 0x80:
+        i += 3 * (1 << ((b[10] & 7) + 1))
+    images, loop = 0, False
+    def sub_blocks(i):
+        while b[i]:
+            i += 1 + b[i]
+        return i + 1
+    while b[i] != 0x3B:
+        if b[i] == 0x21:
+            if b[i + 1] == 0xFF and b[i + 3:i + 14] == b"NETSCAPE2.0":
+                loop = True
+            i = sub_blocks(i + 2)
+        elif b[i] == 0x2C:
+            images += 1
+            packed = b[i + 9]
+            i += 10
+            if packed & 0x80:
+                i += 3 * (1 << ((packed & 7) + 1))
+            i = sub_blocks(i + 1)
+        else:
+            raise SystemExit("unexpected block %#x" % b[i])
+    assert loop, "no NETSCAPE2.0 loop extension"
+    return images
+
+what = sys.argv[1]
+if what == "gif":  # gif FILE XYZ FROM TO: one image per frame with FROM <= Time <= TO
+    lo, hi = float(sys.argv[4]), float(sys.argv[5])
+    want = sum(1 for t, _ in frames(sys.argv[3]) if lo <= t <= hi)
+    got = gif(sys.argv[2])
+    assert got == want and want > 0, "GIF has %d frames, frames.xyz %d in range" % (got, want)
+elif what == "vtk":  # vtk DIR: frames.pvd lists every frame with increasing times, ids match
+    d = sys.argv[2]
+    xyz = frames(d + "/frames.xyz")
+    sets = ET.parse(d + "/frames.pvd").getroot().find("Collection").findall("DataSet")
+    assert len(sets) == len(xyz), "%d DataSets, %d frames" % (len(sets), len(xyz))
+    times = [float(s.get("timestep")) for s in sets]
+    assert all(a < b for a, b in zip(times, times[1:])), "times not increasing"
+    for s, (t, ids) in zip(sets, xyz):
+        root = ET.parse(d + "/" + s.get("file")).getroot()
+        assert root.get("type") == "PolyData"
+        piece = root.find("PolyData/Piece")
+        assert int(piece.get("NumberOfPoints")) == len(ids)
+        arrays = {a.get("Name"): a.text.split() for a in piece.iter("DataArray")}
+        assert [int(v) for v in arrays["id"]] == ids, s.get("file") + ": ids differ"
+        for name in ("velocity", "mass", "water", "status", "factor_of_safety"):
+            assert name in arrays, name + " missing"
+        assert abs(float(s.get("timestep")) - t) < 1e-9
+EOF
+
+expect 0 "wrote r/plots/animation.gif" -- "$bin" animate r
+check "the GIF has a frame per frame of frames.xyz" -- python3 check.py gif r/plots/animation.gif r/frames.xyz -1e9 1e9
+check "animation.gp re-renders it" -- bash -c 'cd r/plots && rm animation.gif && gnuplot animation.gp 2>/dev/null && test -s animation.gif'
+expect 0 "wrote" -- "$bin" animate r --from 2 --to 3 --fps 5 --view water --out clip
+check "--from/--to on the dynamics clock: only the frames in range" -- python3 check.py gif clip/animation_water.gif r/frames.xyz 2 3
+check "--fps 5: 20/100 s a frame" -- grep -q "delay = 20 " clip/animation_water.gp
+expect 0 "wrote" -- "$bin" animate r --view fs
+expect 2 "view" -- "$bin" animate r --view density
+expect 2 "none of its" -- "$bin" animate r --from 1000
+expect 2 "not be after" -- "$bin" animate r --from 3 --to 2
+mkdir norun
+expect 5 "frames.xyz: cannot open" -- "$bin" animate norun
+check "--vtk: frames.pvd lists every .vtp, times increasing, ids as in frames.xyz" -- python3 check.py vtk r
+# shellcheck disable=SC2086
+expect 2 "give --frames" -- "$bin" run sim1 --until 1 --out v $small --vtk --quiet
+
+# mp4: a clear message without ffmpeg, before any work; with one, the PNG frames go to it.
+mkdir -p tools
+ln -s "$(command -v gnuplot)" tools/gnuplot
+expect 1 "needs ffmpeg" -- env PATH="$WORK/tools" "$bin" animate r --format mp4 --out mp4
+check "nothing written without ffmpeg" -- test ! -e mp4
+printf '#!/bin/sh\nfor a; do last=$a; done\ntest -f animation-0001.png && echo fake > "$last"\n' > tools/ffmpeg
+chmod +x tools/ffmpeg
+expect 0 "wrote mp4/animation.mp4" -- env PATH="$WORK/tools" "$bin" animate r --format mp4 --out mp4
+check "the PNG frames are removed once encoded" -- bash -c '! ls mp4/*.png 2>/dev/null'
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
