@@ -165,10 +165,11 @@ void classify_frame(const exporter::XyzFrameData& frame, AnimationView view,
     a.y = p.y;
     a.id = p.id;
     const double speed = std::hypot(p.vx, p.vy);
-    const bool moving = p.moving && speed > 0;
+    const bool moving = p.moving;
+    // A particle triggered this step has no velocity yet: it sets off downslope (+x).
     const auto heading = [&] {
-      a.dx = arrow * p.vx / speed;
-      a.dy = arrow * p.vy / speed;
+      a.dx = speed > 0 ? arrow * p.vx / speed : arrow;
+      a.dy = speed > 0 ? arrow * p.vy / speed : 0;
     };
     switch (view) {
       case AnimationView::kState:
