@@ -4,12 +4,14 @@
 # the mp4 path with and without ffmpeg, and the errors. Usage: animate.sh RAINSLIDE
 set -uo pipefail
 bin=$(realpath "$1")
+here=$(cd "$(dirname "$0")" && pwd)
 command -v python3 >/dev/null || { echo "python3 missing (tools/install-deps.sh installs it)"; exit 77; }
 command -v gnuplot >/dev/null || { echo "gnuplot missing (tools/install-deps.sh installs it)"; exit 77; }
 WORK=$(mktemp -d)
-trap 'rm -rf "$WORK"' EXIT
+socket=rainslide-animate-$$  # a private tmux server for the G check: never the user's sessions
+trap 'tmux -L "$socket" kill-server >/dev/null 2>&1; rm -rf "$WORK"' EXIT
 cd "$WORK" || exit 1
-source "$(dirname "$0")/expect.sh"
+source "$here/expect.sh"
 
 small="--set grid_nx=8 --set grid_ny=8 --set slope_length=20 --set slope_width=8 --set rain_rate=0.2
        --set slope_angle=34 --set friction_spread=0.3 --set infiltration_lag=0"
@@ -111,6 +113,29 @@ printf '#!/bin/sh\nfor a; do last=$a; done\ntest -f animation-0001.png && echo f
 chmod +x tools/ffmpeg
 expect 0 "wrote mp4/animation.mp4" -- env PATH="$WORK/tools" "$bin" animate r --format mp4 --out mp4
 check "the PNG frames are removed once encoded" -- bash -c '! ls mp4/*.png 2>/dev/null'
+
+# G in the live view (tmux, a private server): the last seconds of the map as a GIF in the run
+# folder, its path in the log.
+if command -v tmux >/dev/null; then
+  # shellcheck disable=SC2086
+  tmux -L "$socket" new-session -d -s v -x 120 -y 40 "$bin sim1 --out $WORK/live $small"
+  sleep 1.5  # a second and more of frames in the view's ring
+  tmux -L "$socket" send-keys -t v G
+  for ((i = 0; i < 100; i++)); do grep -q "saved .*clip_step" live/log.txt 2>/dev/null && break; sleep 0.1; done
+  tmux -L "$socket" send-keys -t v q
+  sleep 0.3
+  tmux -L "$socket" kill-server >/dev/null 2>&1 || true
+  clip=$(ls live/clip_step*.gif 2>/dev/null | head -n 1)
+  check "G: the log names the GIF it saved" -- grep -q "saved $WORK/$clip" live/log.txt
+  check "G: an animated GIF with a frame per frame of its .gp" -- python3 -c "
+import sys, re
+sys.argv = ['', 'x']
+exec(open('check.py').read().split('what = sys.argv[1]')[0])
+want = int(re.search(r'last = (\d+)', open('${clip%.gif}.gp').read()).group(1))
+assert gif('$clip') == want > 1, 'frames differ'"
+else
+  echo "note: tmux missing, G not tested"
+fi
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -75,7 +75,7 @@ std::vector<XyzFrame> read_xyz(const fs::path& file) {
 
 }  // namespace
 
-TEST_CASE("--vtk: frames.pvd lists every .vtp with increasing times; each holds its frame's "
+TEST_CASE("VTK frames: frames.pvd lists every .vtp with increasing times; each holds its frame's "
           "particles",
           "[export][vtk]") {
   const auto dir = test::scratch_dir("vtk-frames");
