@@ -329,6 +329,10 @@ int run_animate_command(const AnimateRequest& request, std::ostream& out, std::o
       if (frame.time < request.from) continue;
       if (frame.time > request.to) break;  // frames come in time order
       if (!writer) {
+        if (*view == AnimationView::kSafety && !frame.has_safety)
+          return fail(kExitUsage, frames_file.string() + ":" + std::to_string(frame.comment_line) +
+                                      ": the frames carry no safety property (a rainslide from "
+                                      "before it wrote them): --view fs cannot be drawn");
         run = run_of(data, frame);
         writer.emplace(dir, animation_config(*view, run, request.fps, name), run.time_unit);
       }

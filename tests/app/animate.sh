@@ -69,6 +69,18 @@ if what == "gif":  # gif FILE XYZ FROM TO: one image per frame with FROM <= Time
     want = sum(1 for t, _ in frames(sys.argv[3]) if lo <= t <= hi)
     got = gif(sys.argv[2])
     assert got == want and want > 0, "GIF has %d frames, frames.xyz %d in range" % (got, want)
+elif what == "dat":  # dat DAT XYZ FROM: block 1 is the first frame with Time >= FROM
+    first = next(ids for t, ids in frames(sys.argv[3]) if t >= float(sys.argv[4]))
+    rows, block = [], []
+    for line in open(sys.argv[2]):
+        if line.startswith("#"):
+            continue
+        if not line.strip():
+            if block:
+                break
+            continue
+        block.append(line.split())
+    assert [int(r[5]) for r in block] == first, "block 1 is not the first frame in range"
 elif what == "vtk":  # vtk DIR: frames.pvd lists every frame with increasing times, ids match
     d = sys.argv[2]
     xyz = frames(d + "/frames.xyz")
@@ -93,11 +105,15 @@ check "the GIF has a frame per frame of frames.xyz" -- python3 check.py gif r/pl
 check "animation.gp re-renders it" -- bash -c 'cd r/plots && rm animation.gif && gnuplot animation.gp 2>/dev/null && test -s animation.gif'
 expect 0 "wrote" -- "$bin" animate r --from 2 --to 3 --fps 5 --view water --out clip
 check "--from/--to on the dynamics clock: only the frames in range" -- python3 check.py gif clip/animation_water.gif r/frames.xyz 2 3
+check "the first frame drawn is frames.xyz's first at or after --from" -- python3 check.py dat clip/animation_water.dat r/frames.xyz 2
 check "--fps 5: 20/100 s a frame" -- grep -q "delay = 20 " clip/animation_water.gp
 expect 0 "wrote" -- "$bin" animate r --view fs
 expect 2 "view" -- "$bin" animate r --view density
 expect 2 "none of its" -- "$bin" animate r --from 1000
 expect 2 "not be after" -- "$bin" animate r --from 3 --to 2
+# frames written without the safety property (an older rainslide): no fs view, said so
+sed '/^P /s/ [^ ]*$//; s/:safety:R:1//' r/frames.xyz > old.xyz && mkdir old && cp r/run.json old/ && mv old.xyz old/frames.xyz
+expect 2 "no safety property" -- "$bin" animate old --view fs
 mkdir norun
 expect 5 "frames.xyz: cannot open" -- "$bin" animate norun
 check "--vtk: frames.pvd lists every .vtp, times increasing, ids as in frames.xyz" -- python3 check.py vtk r
