@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -175,13 +174,11 @@ void RunWriter::write_step(const engine::Simulation& sim) {
 
 void RunWriter::write_due_frame(const engine::Simulation& sim) {
   const auto& o = sim.observables();
-  bool due = false;
-  if (o.step == 0 || (info_.frame_interval > 0 && o.rain_time + 1e-9 >= next_frame_)) {
+  bool due = o.step == 0;
+  // One interval on per frame (an interval below dt: a frame every step).
+  if (info_.frame_interval > 0 && o.rain_time + 1e-9 >= next_frame_) {
     due = true;
-    // The next one a whole interval on, even after a long event held the rain clock.
-    while (next_frame_ <= o.rain_time + 1e-9)
-      next_frame_ += info_.frame_interval > 0 ? info_.frame_interval
-                                         : std::numeric_limits<double>::infinity();
+    next_frame_ += info_.frame_interval;
   }
   // During an event the rain clock stands still: frames on the dynamics clock, from the step
   // the event starts, so the animation shows the slide itself.
@@ -194,8 +191,7 @@ void RunWriter::write_due_frame(const engine::Simulation& sim) {
     }
     if (o.dynamics_time + 1e-9 >= next_event_frame_) {
       due = true;
-      while (next_event_frame_ <= o.dynamics_time + 1e-9)
-        next_event_frame_ += info_.event_frame_interval;
+      next_event_frame_ += info_.event_frame_interval;
     }
   }
   if (due) write_frame(sim);
