@@ -53,6 +53,7 @@ app::RunOptions options(const std::filesystem::path& scenario, const std::filesy
   app::RunOptions o = testing::small_slope_options(scenario, out);
   o.quiet_stride = 3;
   o.frame_interval = 2;
+  o.event_frame_interval = 0.3;
   return o;
 }
 
@@ -191,6 +192,7 @@ TEST_CASE("session.lua reads back every journal entry bit for bit and byte for b
   CHECK(o.overrides == options(script, "").overrides);
   CHECK(o.quiet_stride == 3);
   CHECK(o.frame_interval == 2);
+  CHECK(o.event_frame_interval == 0.3);
   const app::Journal& want = run.journal();
   REQUIRE(o.journal.size() == want.size());
   for (std::size_t k = 0; k < want.size(); ++k) {
