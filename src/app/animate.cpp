@@ -236,14 +236,17 @@ exporter::XyzFrameData frame_of(const tui::Snapshot& s) {
 
 namespace {
 
-AnimationRun run_of(const exporter::RunData& data, const exporter::XyzFrameData& first) {
+// What the drawing needs of the run: run.json's scenario, seed and parameters (the folder's
+// name and defaults without one), the slope from the first frame's Lattice where it has one.
+AnimationRun run_of(const std::filesystem::path& dir, const std::optional<exporter::RunInfo>& info,
+                    const exporter::XyzFrameData& first) {
   AnimationRun run;
-  run.scenario = data.scenario();
-  run.seed = data.seed();
+  run.scenario = info ? info->scenario : dir.filename().string();
+  run.seed = info ? info->seed : 0;
   const auto param = [&](const char* name) -> const engine::ParamValue* {
-    if (!data.info) return nullptr;
-    const auto it = data.info->params.find(name);
-    return it == data.info->params.end() ? nullptr : &it->second;
+    if (!info) return nullptr;
+    const auto it = info->params.find(name);
+    return it == info->params.end() ? nullptr : &it->second;
   };
   const auto real = [&](const char* name, double fallback) {
     const auto* v = param(name);
@@ -314,7 +317,11 @@ int run_animate_command(const AnimateRequest& request, std::ostream& out, std::o
                                  ": cannot open (the run needs --frames T or "
                                  "--frames-during-events DT to write frames)");
   try {
-    const exporter::RunData data = exporter::read_run_folder(request.dir);
+    // Only run.json besides the frames: the folder's tables may be long, and are not drawn.
+    std::optional<exporter::RunInfo> info;
+    std::error_code ec;
+    if (std::filesystem::file_size(request.dir / "run.json", ec) > 0 && !ec)
+      info = exporter::read_run_info(request.dir / "run.json");
     exporter::XyzFrameReader reader(in, frames_file.string());
     std::vector<std::string> warnings;
     exporter::XyzFrameData frame;
@@ -333,7 +340,7 @@ int run_animate_command(const AnimateRequest& request, std::ostream& out, std::o
           return fail(kExitUsage, frames_file.string() + ":" + std::to_string(frame.comment_line) +
                                       ": the frames carry no safety property (a rainslide from "
                                       "before it wrote them): --view fs cannot be drawn");
-        run = run_of(data, frame);
+        run = run_of(request.dir, info, frame);
         writer.emplace(dir, animation_config(*view, run, request.fps, name), run.time_unit);
       }
       classify_frame(frame, *view, run, drawn);

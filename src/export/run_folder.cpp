@@ -244,6 +244,8 @@ RunInfo read_run_json(const fs::path& file) {
 
 }  // namespace
 
+RunInfo read_run_info(const fs::path& file) { return read_run_json(file); }
+
 engine::ParticleStatus parse_particle_status(const std::string& text) {
   if (text == "resting") return engine::ParticleStatus::kResting;
   if (text == "moving") return engine::ParticleStatus::kMoving;

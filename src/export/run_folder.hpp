@@ -82,6 +82,9 @@ struct RunData {
 // the known files, or when run.json names a schema newer than schema::kRunFolderVersion (the
 // message gives both versions). A missing file is not an error: it is noted in RunData::notes.
 RunData read_run_folder(const std::filesystem::path& folder);
+// run.json alone (what an animation needs of a folder, without reading its tables); throws as
+// read_run_folder does for it.
+RunInfo read_run_info(const std::filesystem::path& file);
 
 // "resting" | "moving" | "left"; throws std::invalid_argument otherwise.
 engine::ParticleStatus parse_particle_status(const std::string& text);
