@@ -1,4 +1,5 @@
-// Fuzz target: the extended XYZ reader (--from), then a few steps of a small slope from the frame.
+// Fuzz target: the extended XYZ readers (animate's frame by frame, --from's last frame), then a
+// few steps of a small slope from the frame.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -23,6 +24,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // failure is what is fuzzed, its slowness would read as a hang.
   params.max_substeps = 1000;
   std::vector<std::string> warnings;
+  // Frame by frame as `animate` reads them: the same two kinds of error, nothing else.
+  try {
+    exporter::XyzFrameReader reader(in, "fuzz.xyz");
+    exporter::XyzFrameData frame;
+    while (reader.next(frame, &warnings)) {
+    }
+  } catch (const std::invalid_argument&) {
+  } catch (const engine::NumericalError&) {
+  }
+  in.clear();
+  in.seekg(0);
   // What --from may answer: a parse error (exit 2), a value past a double (exit 4). Anything
   // else escaping (bad_alloc, out_of_range, a crash) is a finding.
   try {

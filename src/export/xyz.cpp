@@ -483,7 +483,8 @@ bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warning
   const auto* safety = columns.find("safety");
   frame.has_safety = safety != nullptr;
   frame.has_saturation = saturation != nullptr;
-  frame.particles.reserve(static_cast<std::size_t>(count));
+  // The count is the file's word: storage grows with the lines that are there.
+  frame.particles.reserve(std::min<std::size_t>(static_cast<std::size_t>(count), 1 << 16));
   std::vector<std::string> fields;
   for (long k = 0; k < count; ++k) {
     if (!std::getline(in_, line) || in_.eof()) {
