@@ -31,12 +31,12 @@ add_test(NAME "app: sweeps (local, resume, GNU Parallel, Slurm, collect)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/sweep.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: signals, say() floods and the budget (issue 13)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/reliability.sh" $<TARGET_FILE:rainslide>)
+add_test(NAME "app: sessions and snapshot files" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/resume.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: animate and --vtk (GIF blocks, VTK via Python's xml.etree)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/animate.sh" $<TARGET_FILE:rainslide>)
 # 77: python3 or gnuplot missing (tools/install-deps.sh installs both).
 set_tests_properties("app: animate and --vtk (GIF blocks, VTK via Python's xml.etree)"
   PROPERTIES SKIP_RETURN_CODE 77)
-add_test(NAME "app: sessions and snapshot files" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/resume.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: live view end-to-end (tmux)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/tui_e2e.sh" $<TARGET_FILE:rainslide>
                  "${RAINSLIDE_SOURCE_DIR}/scenarios/sim1.lua")
