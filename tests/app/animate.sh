@@ -63,6 +63,77 @@ def gif(path):
     assert loop, "no NETSCAPE2.0 loop extension"
     return images
 
+def lzw(data, min_size, npix):
+    clear, end = 1 << min_size, (1 << min_size) + 1
+    size = min_size + 1
+    table = [[i] for i in range(clear)] + [[], []]
+    out, prev, bits, nbits, pos = [], None, 0, 0, 0
+    while len(out) < npix:
+        while nbits < size:
+            bits |= data[pos] << nbits
+            pos += 1
+            nbits += 8
+        code = bits & ((1 << size) - 1)
+        bits >>= size
+        nbits -= size
+        if code == clear:
+            size, table, prev = min_size + 1, [[i] for i in range(clear)] + [[], []], None
+            continue
+        if code == end:
+            break
+        if prev is None:
+            entry = table[code]
+        elif code < len(table):
+            entry = table[code]
+            table.append(prev + entry[:1])
+        else:
+            entry = prev + prev[:1]
+            table.append(entry)
+        out += entry
+        prev = entry
+        if len(table) == (1 << size) and size < 12:
+            size += 1
+    return out
+
+def first_frame(path):  # (width, height, rgb rows) of the GIF's first image
+    b = open(path, "rb").read()
+    w, h = b[6] | b[7] << 8, b[8] | b[9] << 8
+    i, palette = 13, []
+    if b[10] & 0x80:
+        n = 1 << ((b[10] & 7) + 1)
+        palette = [tuple(b[13 + 3 * k:16 + 3 * k]) for k in range(n)]
+        i += 3 * n
+    while True:
+        if b[i] == 0x21:
+            i += 2
+            while b[i]:
+                i += 1 + b[i]
+            i += 1
+        elif b[i] == 0x2C:
+            left, top = b[i + 1] | b[i + 2] << 8, b[i + 3] | b[i + 4] << 8
+            iw, ih = b[i + 5] | b[i + 6] << 8, b[i + 7] | b[i + 8] << 8
+            packed = b[i + 9]
+            i += 10
+            if packed & 0x80:
+                n = 1 << ((packed & 7) + 1)
+                palette = [tuple(b[i + 3 * k:i + 3 + 3 * k]) for k in range(n)]
+                i += 3 * n
+            min_size = b[i]
+            i += 1
+            data = bytearray()
+            while b[i]:
+                data += b[i + 1:i + 1 + b[i]]
+                i += 1 + b[i]
+            assert not packed & 0x40, "interlaced"
+            idx = lzw(data, min_size, iw * ih)
+            img = [[(255, 255, 255)] * w for _ in range(h)]
+            for y in range(ih):
+                for x in range(iw):
+                    img[top + y][left + x] = palette[idx[y * iw + x]]
+            return w, h, img
+        else:
+            raise SystemExit("block %#x" % b[i])
+
 what = sys.argv[1]
 if what == "gif":  # gif FILE XYZ FROM TO: one image per frame with FROM <= Time <= TO
     lo, hi = float(sys.argv[4]), float(sys.argv[5])
@@ -81,6 +152,28 @@ elif what == "dat":  # dat DAT XYZ FROM: block 1 is the first frame with Time >=
             continue
         block.append(line.split())
     assert [int(r[5]) for r in block] == first, "block 1 is not the first frame in range"
+elif what == "pixels":  # pixels GIF XYZ: each resting disc of frame 1 where its particle is
+    # The slope's dashed outline (#606060) gives the map's pixels of [0, L] x [0, W]; each
+    # particle's disc (resting: #af875f, the live view's colour 137) must be centred on its
+    # position, y growing downwards as on the live map.
+    with open(sys.argv[3]) as f:
+        n = int(f.readline())
+        lattice = re.search(r'Lattice="([^"]+)"', f.readline()).group(1).split()
+        length, width = float(lattice[0]), float(lattice[4])
+        points = [tuple(map(float, f.readline().split()[2:4])) for _ in range(n)]
+    w, h, img = first_frame(sys.argv[2])
+    outline = [(x, y) for y in range(h) for x in range(w) if img[y][x] == (0x60, 0x60, 0x60)]
+    x0, x1 = min(x for x, _ in outline), max(x for x, _ in outline)
+    y0, y1 = min(y for _, y in outline), max(y for _, y in outline)
+    disc = [(x, y) for y in range(y0 + 1, y1) for x in range(x0 + 1, x1) if img[y][x] == (0xaf, 0x87, 0x5f)]
+    for px, py in points:  # the disc pixels nearest each particle's expected place
+        ex, ey = x0 + px / length * (x1 - x0), y0 + py / width * (y1 - y0)
+        blob = [(x, y) for x, y in disc if abs(x - ex) < 30 and abs(y - ey) < 30]
+        assert blob, "no disc near (%g, %g)" % (px, py)
+        cx = sum(x for x, _ in blob) / len(blob)
+        cy = sum(y for _, y in blob) / len(blob)
+        wx, wy = (cx - x0) / (x1 - x0) * length, (cy - y0) / (y1 - y0) * width
+        assert abs(wx - px) < 0.15 and abs(wy - py) < 0.15, "disc of (%g, %g) drawn at (%.2f, %.2f)" % (px, py, wx, wy)
 elif what == "vtk":  # vtk DIR: frames.pvd lists every frame with increasing times, ids match
     d = sys.argv[2]
     xyz = frames(d + "/frames.xyz")
@@ -111,6 +204,11 @@ expect 0 "wrote" -- "$bin" animate r --view fs
 expect 2 "view" -- "$bin" animate r --view density
 expect 2 "none of its" -- "$bin" animate r --from 1000
 expect 2 "not be after" -- "$bin" animate r --from 3 --to 2
+# Pixels: two resting particles of a hand-written frame, decoded from the GIF's first image.
+mkdir hand
+printf '2\nLattice="20 0 0 0 8 0 0 0 1" Properties=species:S:1:id:I:1:pos:R:3:velo:R:3:moving:I:1 Time=0 rain_time=0\nP 0 2 1 0 0 0 0 0\nP 1 15 6 0 0 0 0 0\n' > hand/frames.xyz
+expect 0 "wrote" -- "$bin" animate hand
+check "frame 1's discs are where frames.xyz puts them (x downslope, y downwards)" -- python3 check.py pixels hand/plots/animation.gif hand/frames.xyz
 # frames written without the safety property (an older rainslide): no fs view, said so
 sed '/^P /s/ [^ ]*$//; s/:safety:R:1//' r/frames.xyz > old.xyz && mkdir old && cp r/run.json old/ && mv old.xyz old/frames.xyz
 expect 2 "no safety property" -- "$bin" animate old --view fs
