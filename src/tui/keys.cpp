@@ -72,6 +72,8 @@ constexpr std::array kTable{
     KeyBinding{'H', "H", "inspect: a house (an asset at risk) on the brush", A::kAsset},
     KeyBinding{')', ")", kBrushHelp, A::kBrushBigger},
     KeyBinding{'(', "(", kBrushHelp, A::kBrushSmaller},
+    KeyBinding{'G', "G", "save the last seconds of the map as a GIF into the run folder",
+               A::kSaveClip},
     KeyBinding{k::kPageUp, "PgUp", kScrollHelp, A::kLogOlder},
     KeyBinding{k::kPageDown, "PgDn", kScrollHelp, A::kLogNewer},
     KeyBinding{'[', "[", kScrollHelp, A::kLogOlder},

@@ -70,6 +70,7 @@ enum class Action {
   kAsset,          // place a house on the brush
   kBrushBigger,
   kBrushSmaller,
+  kSaveClip,       // the last seconds of the map as an animated GIF into the run's folder
   kRedraw,
   kCommandLine,
 };
