@@ -408,27 +408,110 @@ bool Simulation::try_trigger(int i) {
 // against Eq. 2 under the strength it leaves (strength.hpp): one pass over the particles.
 // kSpatial: drains hold the water down, walls hold particles (interventions.hpp); a run without
 // them compiles the pass as it always was.
+namespace {
+
+// What one block of the rain pass reads, by value: the pass copies it into locals that nothing
+// else can reach, so the loop keeps them in registers while it stores the water.
+struct RainPass {
+  Real* water;
+  Real* pressure;
+  const Real* dry;
+  const Real* fx;
+  const Real* fy;
+  const ParticleStatus* status;
+  const Real* factor;
+  const Real* cohesion;
+  const Real* g_sin;
+  const Real* g_cos;
+  const Real* drain;           // drain level per particle (+inf: none); kSpatial only
+  const std::uint8_t* held;    // 1: a wall holds it; kSpatial only
+  Strength strength;
+  Real capacity, saturated_ratio;
+  std::uint64_t rain_key, counter0;
+  bool raining, water_changes;
+};
+
+struct RainSums {
+  Real water = 0, runoff = 0, drained = 0;  // [mass]
+};
+
+template <class Water, bool kSpatial>
+RainSums rain_block(const RainPass pass, const Water model, int from, int to,
+                    std::vector<int>& overcome) {
+  Real water_sum = 0, runoff = 0;
+  [[maybe_unused]] Real drained = 0;
+  Real* water = pass.water;
+  Real* pressure = pass.pressure;
+  const Real* dry = pass.dry;
+  const ParticleStatus* status = pass.status;
+  for (int i = from; i < to; ++i) {
+    if (status[i] == ParticleStatus::kLeft) continue;
+    Real saturation = 0;
+    if (pass.water_changes) {
+      // Eq. 5 with a random intake per particle and step, sigma_i = I u (docs/model.md).
+      const Real u = pass.raining ? counter_uniform(pass.rain_key,
+                                                    pass.counter0 + static_cast<std::uint64_t>(i))
+                                  : 0;
+      const WaterStep w = model.step(dry[i], water[i], pressure[i], u);
+      saturation = w.saturation;
+      runoff += w.runoff;
+    } else {
+      saturation = model.saturation(dry[i], water[i]);
+    }
+    if constexpr (kSpatial) {
+      if (std::isfinite(pass.drain[i])) {  // a drain: the water and the pore pressure held down
+        const Real most = pass.drain[i] * pass.capacity * dry[i];
+        if (water[i] > most) {
+          drained += water[i] - most;
+          water[i] = most;
+          saturation = model.saturation(dry[i], water[i]);
+        }
+        pressure[i] = std::min(pressure[i], pass.drain[i] * pass.saturated_ratio);
+      }
+    }
+    water_sum += water[i];
+    if (status[i] != ParticleStatus::kResting) continue;
+    // try_trigger's test, inlined for the quiet steps, which dominate a run.
+    const Real total_mass = dry[i] + water[i];
+    const Real resistance = pass.strength.static_resistance(
+        pass.factor[i], pressure[i], total_mass, pass.g_cos[i], pass.cohesion[i], saturation);
+    Real ax = total_mass * pass.g_sin[i] + pass.fx[i];
+    if constexpr (kSpatial)
+      if (pass.held[i] != 0) ax = std::min<Real>(ax, 0);  // the wall takes the downslope push
+    if (overcomes(ax, pass.fy[i], resistance)) overcome.push_back(i);
+  }
+  return {water_sum, runoff, drained};
+}
+
+}  // namespace
+
+// One rain-clock step of the water (hydrology.hpp) and the check of every resting particle
+// against Eq. 2 under the strength it leaves (strength.hpp): one pass over the particles.
+// kSpatial: drains hold the water down, walls hold particles (interventions.hpp); a run without
+// them compiles the pass as it always was.
 template <class Water, bool kSpatial>
 void Simulation::rain_and_check(const Water& water_model, bool raining) {
   const int n = particles_.size();
-  Real* water = particles_.water.data();
-  Real* pressure = particles_.pore_pressure_ratio.data();
-  const Real* dry = particles_.dry_mass.data();
-  const Real* fx = particles_.fx.data();
-  const Real* fy = particles_.fy.data();
-  const ParticleStatus* status = particles_.status.data();
-  const Real* factor = factor_.data();
-  const Real* cohesion = cohesion_.data();
-  const Real* g_sin = g_sin_.data();
-  const Real* g_cos = g_cos_.data();
-  const Strength strength = strength_;
-  [[maybe_unused]] const Real* drain = drain_level_.data();
-  [[maybe_unused]] const std::uint8_t* held = held_.data();
-  [[maybe_unused]] const Real capacity = params_.water_capacity;
-  [[maybe_unused]] const Real saturated_ratio = params_.saturated_pore_pressure_ratio;
   const bool water_changes = raining || Water::kDrainsWhenDry;
-  const std::uint64_t counter0 = static_cast<std::uint64_t>(rain_steps_) << 32;
-  const std::uint64_t rain_key = rain_key_;
+  const RainPass pass{particles_.water.data(),
+                      particles_.pore_pressure_ratio.data(),
+                      particles_.dry_mass.data(),
+                      particles_.fx.data(),
+                      particles_.fy.data(),
+                      particles_.status.data(),
+                      factor_.data(),
+                      cohesion_.data(),
+                      g_sin_.data(),
+                      g_cos_.data(),
+                      drain_level_.data(),
+                      held_.data(),
+                      strength_,
+                      params_.water_capacity,
+                      params_.saturated_pore_pressure_ratio,
+                      rain_key_,
+                      static_cast<std::uint64_t>(rain_steps_) << 32,
+                      raining,
+                      water_changes};
   if (raining) ++rain_steps_;
   if (water_changes) summary_valid_ = false;  // masses change
   changed_.clear();
@@ -440,52 +523,17 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
   const auto block = [&](int b) {
     RainBlock& out = rain_blocks_[static_cast<std::size_t>(b)];
     out.overcome.clear();
-    Real water_sum = 0, runoff = 0;
-    [[maybe_unused]] Real drained = 0;
-    const int end = std::min(n, (b + 1) * kMoverBlock);
-    for (int i = b * kMoverBlock; i < end; ++i) {
-      if (status[i] == ParticleStatus::kLeft) continue;
-      Real saturation = 0;
-      if (water_changes) {
-        // Eq. 5 with a random intake per particle and step, sigma_i = I u (docs/model.md).
-        const Real u =
-            raining ? counter_uniform(rain_key, counter0 + static_cast<std::uint64_t>(i)) : 0;
-        const WaterStep w = water_model.step(dry[i], water[i], pressure[i], u);
-        saturation = w.saturation;
-        runoff += w.runoff;
-      } else {
-        saturation = water_model.saturation(dry[i], water[i]);
-      }
-      if constexpr (kSpatial) {
-        if (std::isfinite(drain[i])) {  // a drain: the water and the pore pressure held down
-          const Real most = drain[i] * capacity * dry[i];
-          if (water[i] > most) {
-            drained += water[i] - most;
-            water[i] = most;
-            saturation = water_model.saturation(dry[i], water[i]);
-          }
-          pressure[i] = std::min(pressure[i], drain[i] * saturated_ratio);
-        }
-      }
-      water_sum += water[i];
-      if (status[i] != ParticleStatus::kResting) continue;
-      // try_trigger's test, inlined for the quiet steps, which dominate a run.
-      const Real total_mass = dry[i] + water[i];
-      const Real resistance = strength.static_resistance(factor[i], pressure[i], total_mass,
-                                                         g_cos[i], cohesion[i], saturation);
-      Real ax = total_mass * g_sin[i] + fx[i];
-      if constexpr (kSpatial)
-        if (held[i] != 0) ax = std::min<Real>(ax, 0);  // the wall takes the downslope push
-      if (overcomes(ax, fy[i], resistance)) out.overcome.push_back(i);
-    }
-    out.water_sum = water_sum;
-    out.runoff = runoff;
-    out.drained = drained;
+    const RainSums sums = rain_block<Water, kSpatial>(
+        pass, water_model, b * kMoverBlock, std::min(n, (b + 1) * kMoverBlock), out.overcome);
+    out.water_sum = sums.water;
+    out.runoff = sums.runoff;
+    out.drained = sums.drained;
   };
   if (workers_ && blocks > 1) workers_->run(blocks, block);
   else
     for (int b = 0; b < blocks; ++b) block(b);
-  Real water_sum = 0, runoff = 0, drained = 0;
+  Real water_sum = 0, runoff = 0;
+  [[maybe_unused]] Real drained = 0;
   for (const RainBlock& b : rain_blocks_) {
     const bool first = &b == &rain_blocks_.front();
     water_sum = first ? b.water_sum : water_sum + b.water_sum;
