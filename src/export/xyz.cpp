@@ -225,135 +225,39 @@ std::string flag(bool periodic) { return periodic ? "T" : "F"; }
 
 XyzFrame read_last_xyz_frame(std::istream& in, const std::string& name, double default_mass,
                              std::vector<std::string>* warnings) {
-  struct Row {
-    double x, y, vx, vy, mass, water, pore_pressure_ratio;
-    bool moving;
-  };
-  std::vector<Row> last;
-  XyzBox last_box;
-  long last_comment = 0;
-  std::string line;
-  long line_number = 0;
-  auto where = [&] { return name + ":" + std::to_string(line_number) + ": "; };
-  auto fail = [&](const std::string& why) { throw std::invalid_argument(where() + why); };
-  // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
-  // whole one before it, with a warning; anywhere else, or with no whole frame, it is an error.
-  auto torn = [&](const std::string& why) {
-    if (!in.eof()) fail(why);
-    if (last.empty()) fail(why + " (the file ends mid-frame, as a run killed mid-write leaves it)");
-    if (warnings)
-      warnings->push_back(where() + why + ": the last frame is incomplete; starting from the "
-                                          "frame before it");
-  };
-  bool complete = true;
-  while (complete && std::getline(in, line)) {
-    ++line_number;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    long count = 0;
-    try {
-      std::size_t used = 0;
-      count = std::stol(line, &used);
-      if (line.find_first_not_of(" \t\r", used) != std::string::npos)
-        throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      fail("expected the particle count of a frame, not '" + line.substr(0, 40) + "'");
-    }
-    if (count < 0) fail("negative particle count");
-    // Before anything is reserved: a count line is the file's word, not a size to trust.
-    try {
-      engine::check_particle_count(count, "the frame's particle count");
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-    if (!std::getline(in, line)) {
-      torn("missing comment line");
-      break;
-    }
-    ++line_number;
-    const long comment_line = line_number;
-    // Properties by name, so files with more (or fewer) of them read as well; what a frame does
-    // not carry takes its default (mass: default_mass; water, r_u, velocity: 0; resting).
-    PropertyColumns columns;
-    XyzBox box;
-    try {
-      const auto pairs = comment_pairs(line);
-      const auto spec = pairs.find("Properties");
-      columns = parse_properties(spec == pairs.end() ? "species:S:1:pos:R:3" : spec->second);
-      box = parse_box(pairs);
-    } catch (const std::invalid_argument& e) {
-      fail(e.what());
-    }
-    const auto* pos = columns.find("pos");
-    if (!pos || pos->count < 2) fail("Properties has no pos of 2 or 3 components");
-    const auto* velo = columns.find("velo");
-    const auto* mass = columns.find("mass");
-    const auto* water = columns.find("water");
-    const auto* moving = columns.find("moving");
-    const auto* pressure = columns.find("pore_pressure_ratio");
-    std::vector<Row> frame;
-    frame.reserve(static_cast<std::size_t>(count));
-    std::vector<std::string> fields;
-    for (long k = 0; k < count; ++k) {
-      // A line without its '\n' at the end of the file was cut mid-write.
-      if (!std::getline(in, line) || in.eof()) {
-        line_number += in.eof() && !line.empty();
-        torn("frame ends early");
-        complete = false;
-        break;
-      }
-      ++line_number;
-      std::istringstream words(line);
-      fields.clear();
-      for (std::string w; words >> w;) fields.push_back(std::move(w));
-      if (fields.size() < columns.fields)
-        fail("malformed particle line: " + std::to_string(fields.size()) +
-             " fields, Properties names " + std::to_string(columns.fields));
-      const auto real = [&](const PropertyColumns::Slot* slot, std::size_t component,
-                            double fallback) {
-        if (!slot) return fallback;
-        const std::string& f = fields[slot->first + component];
-        double v = 0;
-        const auto result = std::from_chars(f.data(), f.data() + f.size(), v);
-        if (result.ec != std::errc() || result.ptr != f.data() + f.size())
-          fail("malformed particle line: '" + f + "' is not a number");
-        if (!std::isfinite(v))
-          throw engine::NumericalError(where() + "'" + f + "' is not a finite number");
-        return v;
-      };
-      Row r{};
-      r.x = real(pos, 0, 0);
-      r.y = real(pos, 1, 0);
-      r.vx = real(velo, 0, 0);
-      r.vy = velo && velo->count > 1 ? real(velo, 1, 0) : 0.0;
-      r.mass = real(mass, 0, default_mass);
-      r.water = real(water, 0, 0);
-      r.pore_pressure_ratio = real(pressure, 0, 0);
-      r.moving = real(moving, 0, 0) != 0;
-      frame.push_back(r);
-    }
-    if (complete) {
-      last = std::move(frame);
-      last_box = box;
-      last_comment = comment_line;
-    }
+  XyzFrameReader reader(in, name, XyzFrameReader::Numbers::kFinite);
+  XyzFrameData frame, last;
+  std::vector<std::string> torn;
+  bool any = false;
+  while (reader.next(frame, &torn)) {
+    std::swap(frame, last);
+    any = true;
   }
-  if (last.empty()) throw std::invalid_argument(name + ": no frame with particles");
+  // A frame cut short at the end of the file (a run killed mid-write) gives way to the last
+  // whole one before it, with a warning; with no whole frame it is an error.
+  if (!torn.empty()) {
+    if (!any) throw std::invalid_argument(torn.front() + " (the file ends mid-frame, as a run "
+                                                         "killed mid-write leaves it)");
+    if (warnings)
+      for (const auto& w : torn) warnings->push_back(w + "; starting from the frame before it");
+  }
+  if (!any || last.particles.empty()) throw std::invalid_argument(name + ": no frame with particles");
   XyzFrame out;
-  out.box = last_box;
-  out.comment_line = last_comment;
+  out.box = last.box;
+  out.comment_line = last.comment_line;
   engine::Particles& particles = out.particles;
-  particles.resize(static_cast<int>(last.size()));
-  for (std::size_t k = 0; k < last.size(); ++k) {
+  particles.resize(static_cast<int>(last.particles.size()));
+  for (std::size_t k = 0; k < last.particles.size(); ++k) {
     const auto i = static_cast<Eigen::Index>(k);
-    particles.x[i] = last[k].x;
-    particles.y[i] = last[k].y;
-    particles.vx[i] = last[k].vx;
-    particles.vy[i] = last[k].vy;
-    particles.dry_mass[i] = last[k].mass;
-    particles.water[i] = last[k].water;
-    particles.pore_pressure_ratio[i] = last[k].pore_pressure_ratio;
-    particles.status[i] =
-        last[k].moving ? engine::ParticleStatus::kMoving : engine::ParticleStatus::kResting;
+    const XyzParticle& p = last.particles[k];
+    particles.x[i] = p.x;
+    particles.y[i] = p.y;
+    particles.vx[i] = p.vx;
+    particles.vy[i] = p.vy;
+    particles.dry_mass[i] = last.has_mass ? p.mass : default_mass;
+    particles.water[i] = p.water;
+    particles.pore_pressure_ratio[i] = p.pore_pressure_ratio;
+    particles.status[i] = p.moving ? engine::ParticleStatus::kMoving : engine::ParticleStatus::kResting;
   }
   return out;
 }
@@ -411,7 +315,8 @@ engine::Particles read_start_frame(const std::filesystem::path& file, const engi
   return std::move(frame.particles);
 }
 
-XyzFrameReader::XyzFrameReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {}
+XyzFrameReader::XyzFrameReader(std::istream& in, std::string name, Numbers numbers)
+    : in_(in), name_(std::move(name)), numbers_(numbers) {}
 
 bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warnings) {
   std::string line;
@@ -483,6 +388,7 @@ bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warning
   const auto* safety = columns.find("safety");
   frame.has_safety = safety != nullptr;
   frame.has_saturation = saturation != nullptr;
+  frame.has_mass = mass != nullptr;
   // The count is the file's word: storage grows with the lines that are there.
   frame.particles.reserve(std::min<std::size_t>(static_cast<std::size_t>(count), 1 << 16));
   std::vector<std::string> fields;
@@ -498,16 +404,18 @@ bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warning
     if (fields.size() < columns.fields)
       fail("malformed particle line: " + std::to_string(fields.size()) +
            " fields, Properties names " + std::to_string(columns.fields));
-    // Values as written: "inf" is a factor of safety where nothing drives, so only NaN and
-    // what does not parse are refused.
+    // Numbers as the reader was asked to take them (XyzFrameReader::Numbers).
     const auto value = [&](const PropertyColumns::Slot* slot, std::size_t component,
                            double fallback) {
       if (!slot || component >= slot->count) return fallback;
       const std::string& f = fields[slot->first + component];
       double v = 0;
       const auto result = std::from_chars(f.data(), f.data() + f.size(), v);
-      if (result.ec != std::errc() || result.ptr != f.data() + f.size() || std::isnan(v))
+      if (result.ec != std::errc() || result.ptr != f.data() + f.size() ||
+          (std::isnan(v) && numbers_ == Numbers::kAsWritten))
         fail("malformed particle line: '" + f + "' is not a number");
+      if (numbers_ == Numbers::kFinite && slot != safety && !std::isfinite(v))
+        throw engine::NumericalError(where() + "'" + f + "' is not a finite number");
       return v;
     };
     XyzParticle p;

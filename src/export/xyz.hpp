@@ -70,7 +70,7 @@ struct XyzFrameData {
   double rain_time = -1;  // [time] rain_time=; -1 when absent
   long events = -1;       // events= (events so far, the one running included); -1 when absent
   XyzBox box;
-  bool has_safety = false, has_saturation = false;
+  bool has_safety = false, has_saturation = false, has_mass = false;
   std::vector<XyzParticle> particles;
   long comment_line = 0;
 };
@@ -80,13 +80,18 @@ struct XyzFrameData {
 // reading (next() false) with a "NAME:LINE: ..." line in `warnings`.
 class XyzFrameReader {
  public:
-  XyzFrameReader(std::istream& in, std::string name);
+  // Numbers as written: "inf" is a factor of safety where nothing drives, so only NaN, what
+  // does not parse and a position or velocity that is not finite are refused.
+  enum class Numbers { kAsWritten,
+                       kFinite };  // every field finite but the safety (a start frame)
+  XyzFrameReader(std::istream& in, std::string name, Numbers numbers = Numbers::kAsWritten);
   // The next whole frame into `frame`; false at the end of the input.
   bool next(XyzFrameData& frame, std::vector<std::string>* warnings = nullptr);
 
  private:
   std::istream& in_;
   std::string name_;
+  Numbers numbers_;
   long line_ = 0;
 };
 

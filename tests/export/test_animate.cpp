@@ -17,6 +17,7 @@
 #include "export/gnuplot_process.hpp"
 #include "export/run_writer.hpp"
 #include "export/xyz.hpp"
+#include "failing_slope.hpp"
 #include "run_fixture.hpp"
 
 using namespace rainslide;
@@ -24,24 +25,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Sim 1 on an 8 x 8 slope that fails within a few time units (the app tests' small slope).
-engine::Params failing_slope() {
-  engine::Params p = engine::preset("sim1", "effective");
-  p.grid_nx = 8;
-  p.grid_ny = 8;
-  p.slope_length = 20;
-  p.slope_width = 8;
-  engine::set_param(p, "rain_rate", 0.2);
-  engine::set_param(p, "slope_angle", 34.0);
-  engine::set_param(p, "friction_spread", 0.3);
-  engine::set_param(p, "infiltration_lag", 0.0);
-  return p;
-}
 
 // Runs the failing slope for `steps` steps into `dir` with the given frame settings.
 void write_run(const fs::path& dir, double frames, double during_events, int steps,
                bool vtk = false) {
-  engine::Simulation sim(failing_slope());
+  engine::Simulation sim(test::failing_slope());
   exporter::RunWriterConfig config;
   config.scenario = "small";
   config.version = "test";

@@ -14,6 +14,7 @@
 #include "engine/params.hpp"
 #include "engine/simulation.hpp"
 #include "export/run_writer.hpp"
+#include "failing_slope.hpp"
 #include "run_fixture.hpp"
 
 using namespace rainslide;
@@ -79,15 +80,7 @@ TEST_CASE("VTK frames: frames.pvd lists every .vtp with increasing times; each h
           "particles",
           "[export][vtk]") {
   const auto dir = test::scratch_dir("vtk-frames");
-  engine::Params p = engine::preset("sim1", "effective");
-  p.grid_nx = 8;
-  p.grid_ny = 8;
-  p.slope_length = 20;
-  p.slope_width = 8;
-  engine::set_param(p, "rain_rate", 0.2);
-  engine::set_param(p, "slope_angle", 34.0);
-  engine::set_param(p, "friction_spread", 0.3);
-  engine::set_param(p, "infiltration_lag", 0.0);
+  const engine::Params p = test::failing_slope();
   engine::Simulation sim(p);
   exporter::RunWriterConfig config;
   config.scenario = "small";
