@@ -16,6 +16,15 @@ option(RAINSLIDE_BUILD_TESTS "Build the Catch2 test suite" ON)
 # libFuzzer targets (fuzz/, preset "fuzz", tools/fuzz.sh); needs clang.
 option(RAINSLIDE_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 option(RAINSLIDE_AVX2 "Let the engine use AVX2 where the CPU has it (x86-64)" ON)
+# Eigen (and Catch2 in the tests) parsed once per target, not once per file: about a third of
+# a build's time. Off for the compile database clang-tidy reads (tools/lint.sh), which cannot
+# load GCC's precompiled headers.
+option(RAINSLIDE_PCH "Precompile the third-party headers every file includes" ON)
+function(rainslide_precompile target)
+  if(RAINSLIDE_PCH)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> ${ARGN})
+  endif()
+endfunction()
 
 # One warning set and one floating-point contract for every target: -ffp-contract=off keeps
 # results bit-identical between the Release, Debug and sanitizer builds (no fused multiply-add).

@@ -6,6 +6,7 @@ function(rainslide_layer_tests layer)
   endif()
   add_executable(test_${layer} ${sources})
   target_link_libraries(test_${layer} PRIVATE ${ARGN} Catch2::Catch2WithMain)
+  rainslide_precompile(test_${layer} <catch2/catch.hpp>)
   target_include_directories(test_${layer} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(test_${layer} PRIVATE
     RAINSLIDE_SOURCE_DIR="${RAINSLIDE_SOURCE_DIR}"

@@ -9,3 +9,4 @@ target_link_libraries(rainslide_engine PUBLIC Eigen3::Eigen Threads::Threads)
 # sqrt need not set errno (nothing of ours reads it): lets the per-particle loops vectorise.
 # Values are unchanged, so results stay bit-identical.
 target_compile_options(rainslide_engine PRIVATE -fno-math-errno)
+rainslide_precompile(rainslide_engine)

@@ -16,3 +16,4 @@ add_library(rainslide_script
   scenario.cpp)
 target_include_directories(rainslide_script PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_script PUBLIC rainslide_engine PkgConfig::LUA)
+rainslide_precompile(rainslide_script)

@@ -17,3 +17,4 @@ add_library(rainslide_stats
   event_statistics.cpp)
 target_include_directories(rainslide_stats PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(rainslide_stats PUBLIC rainslide_engine Eigen3::Eigen)
+rainslide_precompile(rainslide_stats)

@@ -5,3 +5,4 @@ add_library(rainslide_tui
 target_include_directories(rainslide_tui PUBLIC "${PROJECT_SOURCE_DIR}/src")
 target_include_directories(rainslide_tui PRIVATE ${CURSES_INCLUDE_DIRS})
 target_link_libraries(rainslide_tui PUBLIC rainslide_engine PRIVATE ${CURSES_LIBRARIES})
+rainslide_precompile(rainslide_tui)
