@@ -1,10 +1,14 @@
 // The live view's cost per frame at scale: the snapshot of the run (fill_snapshot) and the drawing
 // of the whole screen into the cell buffer (draw_screen), without a terminal, for a square grid
 // of N particles during an avalanche (Sim 1 of Table 1 on a slope too steep to hold).
-//   view N WIDTH HEIGHT FRAMES [THREADS]
+//   view N WIDTH HEIGHT FRAMES [THREADS [SECONDS]]
 // Prints: view N width height frames snapshot_ms draw_ms frame_ms frames_per_s moving
 // (medians over the frames; frames_per_s = 1000 / frame_ms is the view's ceiling with the
 // engine on other threads).
+// With SECONDS, then the live loop's pace over that much wall time, as src/app/live.cpp runs it:
+// steps with a frame drawn between steps when 33 ms have passed and between sub-steps when 50 ms;
+// then the same steps on a copy of the run without a view. Prints:
+//   live N width height seconds frames_per_s steps steps_per_s steps_per_s_without_view moving
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -37,14 +41,15 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 5 && argc != 6) {
-    std::fprintf(stderr, "usage: %s N WIDTH HEIGHT FRAMES [THREADS]\n", argv[0]);
+  if (argc < 5 || argc > 7) {
+    std::fprintf(stderr, "usage: %s N WIDTH HEIGHT FRAMES [THREADS [SECONDS]]\n", argv[0]);
     return 2;
   }
   const int n = std::atoi(argv[1]), width = std::atoi(argv[2]), height = std::atoi(argv[3]);
   const int frames = std::atoi(argv[4]);
-  const int threads = argc == 6 ? std::atoi(argv[5]) : 0;
-  if (n < 1 || width < 1 || height < 1 || frames < 1 || threads < 0) {
+  const int threads = argc >= 6 ? std::atoi(argv[5]) : 0;
+  const double seconds = argc == 7 ? std::atof(argv[6]) : 0;
+  if (n < 1 || width < 1 || height < 1 || frames < 1 || threads < 0 || seconds < 0) {
     std::fprintf(stderr, "view: bad arguments\n");
     return 2;
   }
@@ -80,5 +85,34 @@ int main(int argc, char** argv) {
   std::printf("view %d %d %d %d %.2f %.2f %.2f %.1f %d\n", sim.particles().size(), width, height,
               frames, median(fill_ms), median(draw_ms), frame, 1000 / frame,
               sim.observables().moving);
+  if (seconds > 0) {
+    engine::Simulation plain = sim;  // the same run, stepped after without a view
+    // src/app/live.cpp's kFrame (between steps) and kSubstepFrame (between sub-steps).
+    constexpr double kFrameMs = 33, kSubstepFrameMs = 50;
+    auto last_frame = std::chrono::steady_clock::now();
+    long drawn = 0;
+    const auto draw_if_due = [&](const engine::Simulation& s, double interval_ms) {
+      if (milliseconds_since(last_frame) < interval_ms) return;
+      last_frame = std::chrono::steady_clock::now();
+      tui::fill_snapshot(snapshot, s, tui::RunInfo{});
+      tui::draw_screen(buffer, snapshot, ui, history, glyphs);
+      ++drawn;
+    };
+    const auto start = std::chrono::steady_clock::now();
+    long steps = 0;
+    while (milliseconds_since(start) < 1000 * seconds) {
+      sim.step([&](const engine::Simulation& s) { draw_if_due(s, kSubstepFrameMs); });
+      ++steps;
+      draw_if_due(sim, kFrameMs);
+    }
+    const double with_view = milliseconds_since(start) / 1000;
+    const auto plain_start = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) plain.step();
+    const double without_view = milliseconds_since(plain_start) / 1000;
+    std::printf("live %d %d %d %.1f %.1f %ld %.2f %.2f %d\n", sim.particles().size(), width,
+                height, with_view, static_cast<double>(drawn) / with_view, steps,
+                static_cast<double>(steps) / with_view, static_cast<double>(steps) / without_view,
+                sim.observables().moving);
+  }
   return 0;
 }

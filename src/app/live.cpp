@@ -36,6 +36,9 @@ using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::duration<double, std::milli>;
 
 constexpr auto kFrame = std::chrono::milliseconds(33);       // ~30 redraws per second
+// Inside a step (between its sub-steps) the engine waits while a frame is drawn: 20 a second
+// there keeps a large avalanche moving on screen and leaves the engine most of its time.
+constexpr auto kSubstepFrame = std::chrono::milliseconds(50);
 constexpr auto kStepChunk = std::chrono::milliseconds(15);   // input is polled between chunks
 constexpr auto kMinChunk = std::chrono::milliseconds(4);
 constexpr auto kIdlePoll = std::chrono::milliseconds(15);
@@ -132,7 +135,7 @@ class LiveLoop {
   int run() {
     draw();  // a first frame, so input handling always has a snapshot and a layout
     auto last_tick = Clock::now();
-    auto last_draw = Clock::now() - kFrame;
+    last_draw_ = Clock::now() - kFrame;
     auto last_watch = Clock::now();
     bool dirty = true;
     for (;;) {
@@ -141,7 +144,7 @@ class LiveLoop {
       const bool busy = stepping() && (tui::is_max_speed(ui_.speed()) || debt_ >= dt());
       Clock::duration timeout = kIdlePoll;
       if (busy) timeout = Clock::duration::zero();
-      else if (stepping()) timeout = std::clamp<Clock::duration>(last_draw + kFrame - Clock::now(), Clock::duration::zero(), kIdlePoll);
+      else if (stepping()) timeout = std::clamp<Clock::duration>(last_draw_ + kFrame - Clock::now(), Clock::duration::zero(), kIdlePoll);
       for (int n = 0; n < 64; ++n) {
         const int ms = static_cast<int>(std::chrono::duration_cast<std::chrono::milliseconds>(timeout).count());
         const auto event = terminal_.poll(ms);
@@ -161,7 +164,7 @@ class LiveLoop {
         }
         // Stop when the next frame is due, but simulate at least a little every round so the
         // run advances even on a terminal slow enough that frames are always overdue.
-        const auto chunk_end = std::clamp<Clock::time_point>(last_draw + kFrame, now + kMinChunk,
+        const auto chunk_end = std::clamp<Clock::time_point>(last_draw_ + kFrame, now + kMinChunk,
                                                              now + kStepChunk);
         while (debt_ >= dt() && Clock::now() < chunk_end && stepping()) {
           step_once();
@@ -185,12 +188,10 @@ class LiveLoop {
         }
       }
       // 4. Redraw.
-      const auto since = Clock::now() - last_draw;
+      const auto since = Clock::now() - last_draw_;
       if (dirty || (stepping() && since >= kFrame) || since >= kPausedRefresh) {
-        draw();
-        last_draw = Clock::now();
+        draw_frame();
         dirty = false;
-        ++frames_in_window_;
       }
     }
   }
@@ -243,13 +244,25 @@ class LiveLoop {
                   .rain_intensity = o.rain_intensity, .water = o.total_water});
   }
 
+  void draw_frame() {
+    draw();
+    last_draw_ = Clock::now();
+    ++frames_in_window_;
+  }
+
   // One step of each lane still running (in lockstep: the same dynamics clock), then what the
   // steps asked for. A lane that is over keeps its last sample in the chart, so both charts
   // keep the same columns.
   void step_once() {
+    // A step of a large avalanche runs many sub-steps (a 500 x 500 slope's take about 0.15 s):
+    // the map is drawn between them when a frame is due, so it keeps moving. Keys wait for the
+    // step's end.
+    const auto draw_if_due = [this](const engine::Simulation&) {
+      if (Clock::now() - last_draw_ >= kSubstepFrame) draw_frame();
+    };
     if (running()) {
       const std::size_t events_before = runner_->simulation().events().size();
-      const bool more = runner_->step();
+      const bool more = runner_->step(draw_if_due);
       const auto& o = runner_->simulation().observables();
       if (runner_->status() == RunStatus::kRunning) {
         const bool event_started = runner_->simulation().events().size() > events_before;
@@ -269,7 +282,7 @@ class LiveLoop {
     if (lane_b_) {
       Runner& b = *lane_b_->runner;
       if (lane_b_running()) {
-        b.step();
+        b.step(draw_if_due);
         if (b.status() == RunStatus::kCompleted) note_b(tui::LogEntry::Kind::kInfo, "lane B completed");
       }
       push_history(lane_b_->history, b);
@@ -891,6 +904,7 @@ class LiveLoop {
   Clock::time_point rate_start_ = Clock::now();
   long steps_in_window_ = 0;
   long frames_in_window_ = 0;
+  Clock::time_point last_draw_{};
   double steps_per_second_ = 0;
   double frames_per_second_ = 0;
 };

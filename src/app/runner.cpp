@@ -322,12 +322,12 @@ void Runner::handle(const script::StepRequests& requests) {
   if (requests.stop) finish(RunStatus::kCompleted);
 }
 
-bool Runner::step() {
+bool Runner::step(const engine::Simulation::BetweenSubsteps& between_substeps) {
   poll();
   replay_due();
   if (status_ != RunStatus::kRunning) return false;
   try {
-    simulation_->step();
+    simulation_->step(between_substeps);
   } catch (const engine::NumericalError& error) {
     log(LogLine::Kind::kError, std::string("numerical failure: ") + error.what());
     if (first_error_.empty()) first_error_ = log_.back().text;

@@ -91,8 +91,9 @@ class Runner {
   // One engine step plus the scenario's callbacks and the outputs. Returns false once the run
   // is over (horizon reached, or an error: see status()). Script and numerical errors do not
   // throw: they end the run (status(), outputs flushed) or, with script_errors_pause, ask for
-  // a pause (take_pause_request()); either way with error lines in the log.
-  bool step();
+  // a pause (take_pause_request()); either way with error lines in the log. between_substeps
+  // is the engine's viewer (engine::Simulation::step): the live view draws there.
+  bool step(const engine::Simulation::BetweenSubsteps& between_substeps = {});
   // Applies a command from the UI before the next step (same path as script commands).
   void apply(const engine::Command& command);
   // Runs a line of Lua in the scenario's sandbox (the UI's ':' line). Errors become log lines

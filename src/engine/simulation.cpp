@@ -354,41 +354,106 @@ Real Simulation::infinite_slope_factor_of_safety(int i) const {
   return engine::factor_of_safety(static_resistance(i), total_mass * g_sin_[i]);
 }
 
+// In blocks of kMoverBlock particles on the step's threads, the blocks' sums added in order:
+// the same bits for any number of threads, and for one block those of a plain loop.
 const SlopeState& Simulation::slope_state() const {
   if (slope_state_valid_) return slope_state_;
-  SlopeState s;
-  Real factor_sum = 0, saturation_sum = 0, pressure_sum = 0, fs_sum = 0;
-  Real fs_min = std::numeric_limits<Real>::infinity();
-  int on_slope = 0, sloped = 0;
+  struct Block {
+    Real factor_sum = 0, saturation_sum = 0, pressure_sum = 0, fs_sum = 0;
+    Real fs_min = std::numeric_limits<Real>::infinity();
+    Real max_pressure = 0;
+    int on_slope = 0, sloped = 0, below_one = 0, weakest = -1;
+  };
+  const int n = particles_.size();
+  std::vector<Block> blocks(static_cast<std::size_t>((n + kMoverBlock - 1) / kMoverBlock));
   const RealArray& r_u = particles_.pore_pressure_ratio;
-  for (int i = 0; i < particles_.size(); ++i) {
-    if (particles_.status[i] == ParticleStatus::kLeft) continue;
-    ++on_slope;
-    factor_sum += factor_[i] * strength_.effective_fraction(r_u[i]);
-    saturation_sum += saturation_at(i);
-    pressure_sum += r_u[i];
-    s.max_pore_pressure_ratio = std::max(s.max_pore_pressure_ratio, r_u[i]);
-    if (!(g_sin_[i] > 0)) continue;  // flat runout: nothing drives
-    const Real fs = infinite_slope_factor_of_safety(i);
-    ++sloped;
-    fs_sum += fs;
-    s.below_one += fs < 1;
-    if (fs < fs_min) {
-      fs_min = fs;
-      s.weakest_particle = i;
+  parallel_for(n, [&](int from, int to) {
+    Block& b = blocks[static_cast<std::size_t>(from / kMoverBlock)];
+    for (int i = from; i < to; ++i) {
+      if (particles_.status[i] == ParticleStatus::kLeft) continue;
+      ++b.on_slope;
+      b.factor_sum += factor_[i] * strength_.effective_fraction(r_u[i]);
+      b.saturation_sum += saturation_at(i);
+      b.pressure_sum += r_u[i];
+      b.max_pressure = std::max(b.max_pressure, r_u[i]);
+      if (!(g_sin_[i] > 0)) continue;  // flat runout: nothing drives
+      const Real fs = infinite_slope_factor_of_safety(i);
+      ++b.sloped;
+      b.fs_sum += fs;
+      b.below_one += fs < 1;
+      if (fs < b.fs_min) {
+        b.fs_min = fs;
+        b.weakest = i;
+      }
+    }
+  });
+  SlopeState s;
+  Block all;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const Block& b = blocks[k];
+    const bool first = k == 0;
+    all.factor_sum = first ? b.factor_sum : all.factor_sum + b.factor_sum;
+    all.saturation_sum = first ? b.saturation_sum : all.saturation_sum + b.saturation_sum;
+    all.pressure_sum = first ? b.pressure_sum : all.pressure_sum + b.pressure_sum;
+    all.fs_sum = first ? b.fs_sum : all.fs_sum + b.fs_sum;
+    all.on_slope += b.on_slope;
+    all.sloped += b.sloped;
+    all.below_one += b.below_one;
+    all.max_pressure = std::max(all.max_pressure, b.max_pressure);
+    if (b.fs_min < all.fs_min) {  // strictly: the lowest id among equal minima, as one loop
+      all.fs_min = b.fs_min;
+      all.weakest = b.weakest;
     }
   }
-  const Real mean_factor = on_slope > 0 ? factor_sum / on_slope : 1;
+  const Real mean_factor = all.on_slope > 0 ? all.factor_sum / all.on_slope : 1;
   s.mean_static_friction = strength_.static_friction * mean_factor;
   s.mean_dynamic_friction = strength_.dynamic_friction * mean_factor;
-  s.mean_saturation = on_slope > 0 ? saturation_sum / on_slope : 0;
-  s.mean_pore_pressure_ratio = on_slope > 0 ? pressure_sum / on_slope : 0;
+  s.mean_saturation = all.on_slope > 0 ? all.saturation_sum / all.on_slope : 0;
+  s.mean_pore_pressure_ratio = all.on_slope > 0 ? all.pressure_sum / all.on_slope : 0;
+  s.max_pore_pressure_ratio = all.max_pressure;
   const Real nan = std::numeric_limits<Real>::quiet_NaN();
-  s.min_factor_of_safety = sloped > 0 ? fs_min : nan;
-  s.mean_factor_of_safety = sloped > 0 ? fs_sum / sloped : nan;
+  s.min_factor_of_safety = all.sloped > 0 ? all.fs_min : nan;
+  s.mean_factor_of_safety = all.sloped > 0 ? all.fs_sum / all.sloped : nan;
+  s.weakest_particle = all.weakest;
+  s.below_one = all.below_one;
   slope_state_ = s;
   slope_state_valid_ = true;
   return slope_state_;
+}
+
+void Simulation::parallel_for(int count, const std::function<void(int, int)>& fn) const {
+  const int blocks = (count + kMoverBlock - 1) / kMoverBlock;
+  const auto block = [&](int k) {
+    const int from = k * kMoverBlock;
+    fn(from, std::min(count, from + kMoverBlock));
+  };
+  if (workers_) workers_->run(blocks, block);
+  else
+    for (int k = 0; k < blocks; ++k) block(k);
+}
+
+Simulation::LocalState Simulation::local_state(int i) const {
+  LocalState l;
+  l.saturation = saturation_at(i);
+  if (particles_.status[i] == ParticleStatus::kLeft) {
+    l.factor_of_safety = l.infinite_slope_factor_of_safety = std::numeric_limits<Real>::quiet_NaN();
+    return l;
+  }
+  // The accessors' formulas, with F^(s) + c' computed once.
+  const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
+  l.balance.active_x = active_force_x(i, total_mass);
+  l.balance.active_y = particles_.fy[i];
+  l.balance.driving = std::hypot(l.balance.active_x, l.balance.active_y);
+  l.balance.resisting = static_resistance(i);
+  l.balance.factor_of_safety = engine::factor_of_safety(l.balance.resisting, l.balance.driving);
+  const Real ax = l.balance.active_x, ay = l.balance.active_y;
+  l.factor_of_safety = engine::factor_of_safety(l.balance.resisting, std::sqrt(ax * ax + ay * ay));
+  l.infinite_slope_factor_of_safety =
+      engine::factor_of_safety(l.balance.resisting, total_mass * g_sin_[i]);
+  l.static_friction = static_friction_at(i);
+  l.cohesion = cohesion_[i] + strength_.suction_cohesion * (1 - l.saturation);
+  l.held = held_by_wall(i);
+  return l;
 }
 
 // Eq. 2: a resting particle starts to move when |F^(a)| > F^(s) + c'.
@@ -562,7 +627,7 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
     for (const int i : movers_) refresh_mover(i);
 }
 
-void Simulation::step() {
+void Simulation::step(const BetweenSubsteps& between_substeps) {
   if (failed_) throw NumericalError("the simulation failed earlier; restart it");
   slope_state_valid_ = false;
   if (!forces_valid_) rebuild_forces();
@@ -593,7 +658,7 @@ void Simulation::step() {
     });
   }
   elapsed_in_step_ = 0;
-  if (anything_moving) integrate(params_.dt);
+  if (anything_moving) integrate(params_.dt, between_substeps);
   ++observables_.step;
   observables_.dynamics_time = static_cast<Real>(observables_.step) * params_.dt;
   finish_step();
@@ -613,7 +678,7 @@ Real Simulation::substep_limit() {
   return std::min(contact_substep_, 2 * d / (speed + std::sqrt(speed * speed + 2 * accel * d)));
 }
 
-void Simulation::integrate(Real duration) {
+void Simulation::integrate(Real duration, const BetweenSubsteps& between_substeps) {
   Real remaining = duration;
   const Real tolerance = duration * 1e-12;
   int substeps = 0;
@@ -647,6 +712,10 @@ void Simulation::integrate(Real duration) {
     elapsed_in_step_ += h;
     update_status();
     remaining -= h;
+    if (between_substeps && remaining > tolerance && !movers_.empty()) {
+      between_substeps(*this);
+      slope_state_valid_ = false;  // what the viewer may have asked for is of this sub-step
+    }
   }
   if (movers_.empty()) {
     rest_.restore(particles_);

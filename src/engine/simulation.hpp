@@ -2,6 +2,7 @@
 // Mohr-Coulomb trigger, Verlet. The order of the step lives here; each job in a file of its own.
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -63,7 +64,13 @@ class Simulation {
   Simulation(const Params& params, const Particles& initial);
 
   // Advances by params().dt. Throws NumericalError if it cannot.
-  void step();
+  void step() { step(BetweenSubsteps{}); }
+  // What a viewer is called with between the sub-steps of a step that integrates motion (after
+  // each but the last): positions, velocities, forces and statuses are those of that sub-step,
+  // the observables and the catalog still the last whole step's. It reads through the const
+  // accessors and changes nothing, so a step with a viewer has the bits of one without.
+  using BetweenSubsteps = std::function<void(const Simulation&)>;
+  void step(const BetweenSubsteps& between_substeps);
 
   // Applies a command; parameter changes are validated and only "runtime" parameters may change
   // (std::invalid_argument otherwise, state unchanged).
@@ -98,6 +105,21 @@ class Simulation {
   // Means, extremes and factors of safety over the slope now (computed on the first call after
   // a step or a command, then kept).
   [[nodiscard]] const SlopeState& slope_state() const;
+  // What a view shows of particle i, each value as its accessor below gives it (saturation_at,
+  // factor_of_safety, infinite_slope_factor_of_safety, static_friction_at, cohesion_at,
+  // force_balance, held_by_wall), computed together. Factors of safety are NaN for a particle
+  // that left (its balance then 0).
+  struct LocalState {
+    Real saturation = 0, factor_of_safety = 0, infinite_slope_factor_of_safety = 0;
+    Real static_friction = 0, cohesion = 0;  // [force] cohesion
+    ForceBalance balance;
+    bool held = false;
+  };
+  [[nodiscard]] LocalState local_state(int i) const;
+  // Calls fn(from, to) for consecutive blocks of [0, count) on the step's threads, returning
+  // when all are done; fn may only read the simulation (a viewer between steps or sub-steps
+  // reads it in parallel this way).
+  void parallel_for(int count, const std::function<void(int, int)>& fn) const;
 
   // Friction coefficients before the local factor: Eq. 9 at the current wetting, or the dry
   // values under effective stress.
@@ -140,7 +162,7 @@ class Simulation {
   [[nodiscard]] bool bulk_motion() const;
   template <class Water, bool kSpatial>
   void rain_and_check(const Water& water, bool raining);
-  void integrate(Real duration);
+  void integrate(Real duration, const BetweenSubsteps& between_substeps);
   [[nodiscard]] Real substep_limit();
   [[nodiscard]] MotionArrays motion_arrays();
   [[nodiscard]] MoverSet mover_set() const;

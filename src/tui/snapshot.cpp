@@ -45,31 +45,34 @@ void fill_snapshot(Snapshot& out, const engine::Simulation& simulation, RunInfo 
     v->resize(un);
   out.status.resize(un);
   out.held.resize(un);
-  for (int i = 0; i < n; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    out.x[k] = p.x[i];
-    out.y[k] = p.y[i];
-    out.vx[k] = p.vx[i];
-    out.vy[k] = p.vy[i];
-    out.water_ratio[k] = p.water[i] / p.dry_mass[i];
-    out.saturation[k] = simulation.saturation_at(i);
-    out.pore_pressure_ratio[k] = p.pore_pressure_ratio[i];
-    out.status[k] = p.status[i];
-    if (p.status[i] == engine::ParticleStatus::kLeft) {
-      out.safety[k] = out.infinite_slope_safety[k] = out.static_friction[k] = out.cohesion[k] = 0;
-      out.driving[k] = out.resisting[k] = 0;
-      out.held[k] = 0;
-      continue;
+  // Blocks of particles on the step's threads: at N = 250 000 this is most of a frame.
+  simulation.parallel_for(n, [&](int from, int to) {
+    for (int i = from; i < to; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      out.x[k] = p.x[i];
+      out.y[k] = p.y[i];
+      out.vx[k] = p.vx[i];
+      out.vy[k] = p.vy[i];
+      out.water_ratio[k] = p.water[i] / p.dry_mass[i];
+      out.pore_pressure_ratio[k] = p.pore_pressure_ratio[i];
+      out.status[k] = p.status[i];
+      const engine::Simulation::LocalState local = simulation.local_state(i);
+      out.saturation[k] = local.saturation;
+      if (p.status[i] == engine::ParticleStatus::kLeft) {
+        out.safety[k] = out.infinite_slope_safety[k] = out.static_friction[k] = out.cohesion[k] = 0;
+        out.driving[k] = out.resisting[k] = 0;
+        out.held[k] = 0;
+        continue;
+      }
+      out.driving[k] = local.balance.driving;
+      out.resisting[k] = local.balance.resisting;
+      out.held[k] = local.held ? 1 : 0;
+      out.safety[k] = local.factor_of_safety;
+      out.infinite_slope_safety[k] = local.infinite_slope_factor_of_safety;
+      out.static_friction[k] = local.static_friction;
+      out.cohesion[k] = local.cohesion;
     }
-    const engine::Simulation::ForceBalance balance = simulation.force_balance(i);
-    out.driving[k] = balance.driving;
-    out.resisting[k] = balance.resisting;
-    out.held[k] = simulation.held_by_wall(i) ? 1 : 0;
-    out.safety[k] = simulation.factor_of_safety(i);
-    out.infinite_slope_safety[k] = simulation.infinite_slope_factor_of_safety(i);
-    out.static_friction[k] = simulation.static_friction_at(i);
-    out.cohesion[k] = simulation.cohesion_at(i);
-  }
+  });
 
   out.interventions.clear();
   for (const engine::AppliedIntervention& a : simulation.interventions().applied)
