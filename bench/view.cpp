@@ -6,7 +6,7 @@
 // (medians over the frames; frames_per_s = 1000 / frame_ms is the view's ceiling with the
 // engine on other threads).
 // With SECONDS, then the live loop's pace over that much wall time, as src/app/live.cpp runs it:
-// steps with a frame drawn between steps when 33 ms have passed and between sub-steps when 50 ms;
+// steps with frames drawn between steps and between sub-steps at the live view's pace;
 // then the same steps on a copy of the run without a view. Prints:
 //   live N width height seconds frames_per_s steps steps_per_s steps_per_s_without_view moving
 #include <algorithm>
@@ -87,23 +87,31 @@ int main(int argc, char** argv) {
               sim.observables().moving);
   if (seconds > 0) {
     engine::Simulation plain = sim;  // the same run, stepped after without a view
-    // src/app/live.cpp's kFrame (between steps) and kSubstepFrame (between sub-steps).
-    constexpr double kFrameMs = 33, kSubstepFrameMs = 50;
-    auto last_frame = std::chrono::steady_clock::now();
+    // src/app/live.cpp's pace: between steps a frame when 33 ms have passed since the last
+    // ended, between sub-steps at the sub-step end nearest 60 ms after the last frame started.
+    constexpr double kFrameMs = 33, kSubstepFrameMs = 60;
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point frame_start = Clock::now(), frame_end = frame_start, substep_start;
     long drawn = 0;
-    const auto draw_if_due = [&](const engine::Simulation& s, double interval_ms) {
-      if (milliseconds_since(last_frame) < interval_ms) return;
-      last_frame = std::chrono::steady_clock::now();
+    const auto draw = [&](const engine::Simulation& s) {
+      frame_start = Clock::now();
       tui::fill_snapshot(snapshot, s, tui::RunInfo{});
       tui::draw_screen(buffer, snapshot, ui, history, glyphs);
+      frame_end = Clock::now();
       ++drawn;
     };
-    const auto start = std::chrono::steady_clock::now();
+    const auto between_substeps = [&](const engine::Simulation& s) {
+      const double substep = milliseconds_since(substep_start);
+      if (milliseconds_since(frame_start) + substep / 2 >= kSubstepFrameMs) draw(s);
+      substep_start = Clock::now();
+    };
+    const auto start = Clock::now();
     long steps = 0;
     while (milliseconds_since(start) < 1000 * seconds) {
-      sim.step([&](const engine::Simulation& s) { draw_if_due(s, kSubstepFrameMs); });
+      substep_start = Clock::now();
+      sim.step(between_substeps);
       ++steps;
-      draw_if_due(sim, kFrameMs);
+      if (milliseconds_since(frame_end) >= kFrameMs) draw(sim);
     }
     const double with_view = milliseconds_since(start) / 1000;
     const auto plain_start = std::chrono::steady_clock::now();

@@ -36,9 +36,10 @@ using Clock = std::chrono::steady_clock;
 using Ms = std::chrono::duration<double, std::milli>;
 
 constexpr auto kFrame = std::chrono::milliseconds(33);       // ~30 redraws per second
-// Inside a step (between its sub-steps) the engine waits while a frame is drawn: 20 a second
-// there keeps a large avalanche moving on screen and leaves the engine most of its time.
-constexpr auto kSubstepFrame = std::chrono::milliseconds(50);
+// Inside a step (between its sub-steps) the engine waits while a frame is drawn, about 20 ms at
+// N = 250 000: there a frame every 60 ms (~17 a second) keeps a large avalanche moving on
+// screen and leaves the engine two thirds of the time.
+constexpr auto kSubstepFrame = std::chrono::milliseconds(60);
 constexpr auto kStepChunk = std::chrono::milliseconds(15);   // input is polled between chunks
 constexpr auto kMinChunk = std::chrono::milliseconds(4);
 constexpr auto kIdlePoll = std::chrono::milliseconds(15);
@@ -245,6 +246,7 @@ class LiveLoop {
   }
 
   void draw_frame() {
+    last_frame_start_ = Clock::now();
     draw();
     last_draw_ = Clock::now();
     ++frames_in_window_;
@@ -255,10 +257,16 @@ class LiveLoop {
   // keep the same columns.
   void step_once() {
     // A step of a large avalanche runs many sub-steps (a 500 x 500 slope's take about 0.15 s):
-    // the map is drawn between them when a frame is due, so it keeps moving. Keys wait for the
-    // step's end.
-    const auto draw_if_due = [this](const engine::Simulation&) {
-      if (Clock::now() - last_draw_ >= kSubstepFrame) draw_frame();
+    // the map is drawn between them when a frame is due, so it keeps moving (the engine waits
+    // meanwhile). Keys wait for the step's end.
+    // The frame goes to the sub-step end nearest its due time (the frames' start 60 ms apart
+    // on average, whatever a sub-step costs).
+    auto substep_start = Clock::now();
+    const auto draw_if_due = [this, &substep_start](const engine::Simulation&) {
+      const auto now = Clock::now();
+      const auto substep = now - substep_start;
+      if (now - last_frame_start_ + substep / 2 >= kSubstepFrame) draw_frame();
+      substep_start = Clock::now();
     };
     if (running()) {
       const std::size_t events_before = runner_->simulation().events().size();
@@ -282,6 +290,7 @@ class LiveLoop {
     if (lane_b_) {
       Runner& b = *lane_b_->runner;
       if (lane_b_running()) {
+        substep_start = Clock::now();
         b.step(draw_if_due);
         if (b.status() == RunStatus::kCompleted) note_b(tui::LogEntry::Kind::kInfo, "lane B completed");
       }
@@ -904,7 +913,7 @@ class LiveLoop {
   Clock::time_point rate_start_ = Clock::now();
   long steps_in_window_ = 0;
   long frames_in_window_ = 0;
-  Clock::time_point last_draw_{};
+  Clock::time_point last_draw_{}, last_frame_start_{};  // the last frame's end and start
   double steps_per_second_ = 0;
   double frames_per_second_ = 0;
 };

@@ -443,11 +443,11 @@ Simulation::LocalState Simulation::local_state(int i) const {
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
   l.balance.active_x = active_force_x(i, total_mass);
   l.balance.active_y = particles_.fy[i];
-  l.balance.driving = std::hypot(l.balance.active_x, l.balance.active_y);
+  const Real ax = l.balance.active_x, ay = l.balance.active_y;
+  l.balance.driving = std::sqrt(ax * ax + ay * ay);
   l.balance.resisting = static_resistance(i);
   l.balance.factor_of_safety = engine::factor_of_safety(l.balance.resisting, l.balance.driving);
-  const Real ax = l.balance.active_x, ay = l.balance.active_y;
-  l.factor_of_safety = engine::factor_of_safety(l.balance.resisting, std::sqrt(ax * ax + ay * ay));
+  l.factor_of_safety = l.balance.factor_of_safety;
   l.infinite_slope_factor_of_safety =
       engine::factor_of_safety(l.balance.resisting, total_mass * g_sin_[i]);
   l.static_friction = static_friction_at(i);

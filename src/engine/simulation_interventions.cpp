@@ -220,7 +220,7 @@ Simulation::ForceBalance Simulation::force_balance(int i) const {
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
   b.active_x = active_force_x(i, total_mass);
   b.active_y = particles_.fy[i];
-  b.driving = std::hypot(b.active_x, b.active_y);
+  b.driving = std::sqrt(b.active_x * b.active_x + b.active_y * b.active_y);  // factor_of_safety's
   b.resisting = static_resistance(i);
   b.factor_of_safety = engine::factor_of_safety(b.resisting, b.driving);
   return b;

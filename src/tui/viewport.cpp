@@ -7,17 +7,9 @@
 namespace rainslide::tui {
 
 namespace {
-// Far above the rounding of (x - x0) / per_col (~1e-14 for cells of a 1e4-wide domain), far
-// below a cell.
-constexpr Real kBoundaryTie = 1e-9;
+constexpr Real kBoundaryTie = MapTransform::kBoundaryTie;
 }  // namespace
 
-int MapTransform::col(Real x) const {
-  return area.x + static_cast<int>(std::floor((x - x0) / per_col + kBoundaryTie));
-}
-int MapTransform::row(Real y) const {
-  return area.y + static_cast<int>(std::floor((y - y0) / per_row + kBoundaryTie));
-}
 Real MapTransform::world_x(int c) const { return x0 + (c - area.x + 0.5) * per_col; }
 Real MapTransform::world_y(int r) const { return y0 + (r - area.y + 0.5) * per_row; }
 

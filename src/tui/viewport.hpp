@@ -1,6 +1,8 @@
 // Which part of the slope the map shows: centre and zoom, and the world <-> cell transform.
 #pragma once
 
+#include <cmath>
+
 #include <optional>
 
 #include "tui/cell_buffer.hpp"
@@ -29,8 +31,16 @@ struct MapTransform {
   // Screen cell of a world point (may lie outside area). A point on a cell boundary (to within
   // rounding) goes to the cell after it, every time: lattice sites on boundaries (zoomed in) then
   // fall in a regular pattern, never one that depends on the last bit of a product.
-  [[nodiscard]] int col(Real x) const;
-  [[nodiscard]] int row(Real y) const;
+  // (Here, not in the .cpp: the map calls them for every particle of every frame.)
+  [[nodiscard]] int col(Real x) const {
+    return area.x + static_cast<int>(std::floor((x - x0) / per_col + kBoundaryTie));
+  }
+  [[nodiscard]] int row(Real y) const {
+    return area.y + static_cast<int>(std::floor((y - y0) / per_row + kBoundaryTie));
+  }
+  // Far above the rounding of (x - x0) / per_col (~1e-14 for cells of a 1e4-wide domain), far
+  // below a cell.
+  static constexpr Real kBoundaryTie = 1e-9;
   // World coordinates of the centre of a screen cell.
   [[nodiscard]] Real world_x(int col) const;
   [[nodiscard]] Real world_y(int row) const;
