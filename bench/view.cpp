@@ -110,12 +110,16 @@ int main(int argc, char** argv) {
     while (milliseconds_since(start) < 1000 * seconds) {
       substep_start = Clock::now();
       sim.step(between_substeps);
+      (void)sim.slope_state();  // the run's writer reads it after every step
       ++steps;
       if (milliseconds_since(frame_end) >= kFrameMs) draw(sim);
     }
     const double with_view = milliseconds_since(start) / 1000;
     const auto plain_start = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) plain.step();
+    for (long k = 0; k < steps; ++k) {
+      plain.step();
+      (void)plain.slope_state();
+    }
     const double without_view = milliseconds_since(plain_start) / 1000;
     std::printf("live %d %d %d %.1f %.1f %ld %.2f %.2f %d\n", sim.particles().size(), width,
                 height, with_view, static_cast<double>(drawn) / with_view, steps,

@@ -629,7 +629,12 @@ void Simulation::rain_and_check(const Water& water_model, bool raining) {
 
 void Simulation::step(const BetweenSubsteps& between_substeps) {
   if (failed_) throw NumericalError("the simulation failed earlier; restart it");
-  slope_state_valid_ = false;
+  // Dropped at the step's end (or its failure), not its start: a viewer between sub-steps
+  // reads the last whole step's, as it reads the observables.
+  struct DropSlopeState {
+    bool& valid;
+    ~DropSlopeState() { valid = false; }
+  } drop_slope_state{slope_state_valid_};
   if (!forces_valid_) rebuild_forces();
   const bool anything_moving = !movers_.empty();
   // Sec. 3.1: with time-scale separation, sliding is instantaneous on the rain clock.
@@ -712,10 +717,7 @@ void Simulation::integrate(Real duration, const BetweenSubsteps& between_substep
     elapsed_in_step_ += h;
     update_status();
     remaining -= h;
-    if (between_substeps && remaining > tolerance && !movers_.empty()) {
-      between_substeps(*this);
-      slope_state_valid_ = false;  // what the viewer may have asked for is of this sub-step
-    }
+    if (between_substeps && remaining > tolerance && !movers_.empty()) between_substeps(*this);
   }
   if (movers_.empty()) {
     rest_.restore(particles_);

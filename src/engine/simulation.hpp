@@ -67,7 +67,8 @@ class Simulation {
   void step() { step(BetweenSubsteps{}); }
   // What a viewer is called with between the sub-steps of a step that integrates motion (after
   // each but the last): positions, velocities, forces and statuses are those of that sub-step,
-  // the observables and the catalog still the last whole step's. It reads through the const
+  // the observables and the catalog still the last whole step's (and the slope state, if it
+  // was asked for after that step). It reads through the const
   // accessors and changes nothing, so a step with a viewer has the bits of one without.
   using BetweenSubsteps = std::function<void(const Simulation&)>;
   void step(const BetweenSubsteps& between_substeps);
@@ -103,7 +104,8 @@ class Simulation {
   };
   [[nodiscard]] ForceBalance force_balance(int i) const;
   // Means, extremes and factors of safety over the slope now (computed on the first call after
-  // a step or a command, then kept).
+  // a step or a command, then kept; a viewer between sub-steps gets the last whole step's if it
+  // was computed, that sub-step's if not).
   [[nodiscard]] const SlopeState& slope_state() const;
   // What a view shows of particle i, each value as its accessor below gives it (saturation_at,
   // factor_of_safety, infinite_slope_factor_of_safety, static_friction_at, cohesion_at,

@@ -43,11 +43,17 @@ TEST_CASE("a viewer between sub-steps sees each sub-step and changes no bit", "[
   int calls = 0, substeps = 0, differing = 0;
   for (int s = 0; s < 20; ++s) {
     const engine::RealArray before = viewed.particles().x;
+    // Asked for after every other step, as a run's writer does: the viewer then sees that
+    // step's; otherwise one of its own sub-step.
+    const bool asked = s % 2 == 0;
+    const engine::SlopeState last = asked ? viewed.slope_state() : engine::SlopeState{};
     int calls_in_step = 0;
     viewed.step([&](const engine::Simulation& sim) {
       ++calls_in_step;
       // What a view reads: the slope state (a cache), every particle's local state.
-      CHECK(sim.slope_state().min_factor_of_safety > 0);
+      const engine::SlopeState& now = sim.slope_state();
+      CHECK(now.min_factor_of_safety > 0);
+      if (asked) CHECK(same_bits(now.mean_factor_of_safety, last.mean_factor_of_safety));
       sim.parallel_for(sim.particles().size(), [&](int from, int to) {
         for (int i = from; i < to; ++i) (void)sim.local_state(i);
       });
