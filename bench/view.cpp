@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
   if (seconds > 0) {
     engine::Simulation plain = sim;  // the same run, stepped after without a view
     // src/app/live.cpp's pace: between steps a frame when 33 ms have passed since the last
-    // ended, between sub-steps at the sub-step end nearest 60 ms after the last frame started.
-    constexpr double kFrameMs = 33, kSubstepFrameMs = 60;
+    // ended, between sub-steps at the sub-step end nearest 50 ms after the last frame started.
+    constexpr double kFrameMs = 33, kSubstepFrameMs = 50;
     using Clock = std::chrono::steady_clock;
     Clock::time_point frame_start = Clock::now(), frame_end = frame_start, substep_start;
     long drawn = 0;

@@ -37,9 +37,9 @@ using Ms = std::chrono::duration<double, std::milli>;
 
 constexpr auto kFrame = std::chrono::milliseconds(33);       // ~30 redraws per second
 // Inside a step (between its sub-steps) the engine waits while a frame is drawn, about 20 ms at
-// N = 250 000: there a frame every 60 ms (~17 a second) keeps a large avalanche moving on
-// screen and leaves the engine two thirds of the time.
-constexpr auto kSubstepFrame = std::chrono::milliseconds(60);
+// N = 250 000: there a frame every 50 ms (~20 a second) keeps a large avalanche moving on
+// screen and leaves the engine about 60 % of the time.
+constexpr auto kSubstepFrame = std::chrono::milliseconds(50);
 constexpr auto kStepChunk = std::chrono::milliseconds(15);   // input is polled between chunks
 constexpr auto kMinChunk = std::chrono::milliseconds(4);
 constexpr auto kIdlePoll = std::chrono::milliseconds(15);
@@ -259,7 +259,7 @@ class LiveLoop {
     // A step of a large avalanche runs many sub-steps (a 500 x 500 slope's take about 0.15 s):
     // the map is drawn between them when a frame is due, so it keeps moving (the engine waits
     // meanwhile). Keys wait for the step's end.
-    // The frame goes to the sub-step end nearest its due time (the frames' start 60 ms apart
+    // The frame goes to the sub-step end nearest its due time (the frames' start 50 ms apart
     // on average, whatever a sub-step costs).
     auto substep_start = Clock::now();
     const auto draw_if_due = [this, &substep_start](const engine::Simulation&) {
