@@ -90,3 +90,11 @@ if [ -x "$app" ]; then
   done | sort -g | awk -v r="$repeats" 'NR == int((r + 1) / 2) { print "app_sim1_t3000_seconds " $1 }'
   rm -rf "$out"
 fi
+# The live view at N = 250 000 during an avalanche (our build only): a frame's cost, then the
+# live loop's pace for 10 s (frames/s, and the engine's steps/s with and without the view).
+view=${bench%/bench}/view_bench
+if [ -z "$baseline" ] && [ -x "$view" ]; then
+  echo "# view N width height frames snapshot_ms draw_ms frame_ms frames_per_s moving"
+  echo "# live N width height seconds frames_per_s steps steps_per_s steps_per_s_without_view moving"
+  "$view" 250000 160 48 20 "$(nproc)" 10
+fi
