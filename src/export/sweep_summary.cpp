@@ -7,9 +7,10 @@
 #include <map>
 #include <set>
 #include <system_error>
-#include <tuple>
 
 #include "engine/analytic.hpp"
+#include "engine/param_table.hpp"
+#include "engine/units.hpp"
 #include "export/dat_file.hpp"
 #include "export/plot_support.hpp"
 #include "export/run_writer.hpp"
@@ -27,16 +28,32 @@ const std::vector<std::string> kFigures{
     "max_kinetic_energy", "size_alpha",     "size_alpha_err", "interval_alpha",
     "interval_alpha_err", "final_min_fs",   "wall_seconds"};
 
-// What a plot's y axis says for each figure plotted (the errors and wall time are not plotted).
-const std::vector<std::pair<std::string, std::string>> kPlotted{
-    {"first_trigger_time", "first trigger time (rain clock)"},
-    {"events", "avalanches"},
-    {"moved", "particles that moved"},
-    {"left", "particles that left the slope"},
-    {"max_kinetic_energy", "largest kinetic energy"},
-    {"size_alpha", "size exponent alpha (discrete MLE)"},
-    {"interval_alpha", "trigger-interval exponent alpha (MLE)"},
-    {"final_min_fs", "least infinite-slope FS at the end"}};
+// What a plot's y axis says for each figure plotted, and its dimension ("" for a count or a
+// pure number; the errors and wall time are not plotted).
+struct Plotted {
+  std::string name, axis, dimension;
+  bool extra = false;  // a sweep file's summary figure
+};
+const std::vector<Plotted> kPlotted{
+    {"first_trigger_time", "first trigger time (rain clock)", "time"},
+    {"events", "avalanches", ""},
+    {"moved", "particles that moved", ""},
+    {"left", "particles that left the slope", ""},
+    {"max_kinetic_energy", "largest kinetic energy", "energy"},
+    {"size_alpha", "size exponent alpha (discrete MLE)", ""},
+    {"interval_alpha", "trigger-interval exponent alpha (MLE)", ""},
+    {"final_min_fs", "least infinite-slope FS at the end", ""}};
+
+// " [unit]" for an axis of this dimension in the units of the runs (both when they differ);
+// angles and the like keep their own name in any units.
+std::string unit_suffix(std::string_view dimension, const std::set<engine::Units>& units) {
+  if (dimension.empty() || units.empty()) return {};
+  if (engine::unit_label(engine::Units::kCgs, dimension) == dimension)  // not length, mass ...
+    return " [" + std::string(dimension) + "]";
+  std::string text;
+  for (const engine::Units u : units) text += (text.empty() ? "" : " or ") + detail::axis_unit(u, dimension);
+  return " [" + text + "]";
+}
 
 std::string csv_text(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -67,6 +84,7 @@ double figure(const RunFigures& f, const std::string& name) {
 
 RunFigures run_figures(const RunData& run) {
   RunFigures f;
+  f.units = detail::run_units(run);
   if (run.has_events) f.events = static_cast<double>(run.events.size());
   if (run.has_triggers) {
     std::set<int> moved;
@@ -170,11 +188,15 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
   detail::PlotSink sink(options);
   std::size_t completed = 0;
   for (const auto& p : points) completed += p.status == "completed";
-  std::vector<std::tuple<std::string, std::string, bool>> plotted;
-  for (const auto& [name, axis] : kPlotted) plotted.emplace_back(name, axis, false);
-  for (const auto& name : extra_names(points)) plotted.emplace_back(name, name + " (summary)", true);
+  std::vector<Plotted> plotted = kPlotted;
+  for (const auto& name : extra_names(points)) plotted.push_back({name, name + " (summary)", "", true});
+  std::set<engine::Units> units;  // of the completed runs
+  for (const auto& p : points)
+    if (p.status == "completed") units.insert(p.figures.units);
   for (const std::string& parameter : varied) {
-    for (const auto& [name, axis, extra] : plotted) {
+    const engine::ParamInfo* info = engine::find_param(parameter);
+    const std::string x_unit = unit_suffix(info != nullptr ? info->unit : "", units);
+    for (const auto& [name, axis, dimension, extra] : plotted) {
       // Groups: one curve per combination of the other varied parameters' values.
       std::map<std::string, std::map<double, std::vector<const SweepPoint*>>> groups;
       for (const SweepPoint& p : points) {
@@ -248,8 +270,8 @@ PlotReport write_sweep_plots(const std::vector<std::string>& varied,
       }
       plot.setup.push_back("set title " + gp_quote(axis + " vs " + parameter + " (" +
                                                    std::to_string(completed) + " runs)"));
-      plot.setup.push_back("set xlabel " + gp_quote(parameter));
-      plot.setup.push_back("set ylabel " + gp_quote(axis));
+      plot.setup.push_back("set xlabel " + gp_quote(parameter + x_unit));
+      plot.setup.push_back("set ylabel " + gp_quote(axis + unit_suffix(dimension, units)));
       plot.setup.push_back("set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05");
       plot.setup.push_back("set key top right");
       const auto widen = [&](const char* axis, double lo, double hi) {

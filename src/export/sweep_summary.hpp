@@ -30,6 +30,7 @@ struct RunFigures {
   double wall_seconds = kNone;        // [s] run.json (the one column that differs run to run)
   double eq18_trigger_time = kNone;   // [time] Eq. 18 for the run's parameters (friction_driver
                                       // "time" only: an isolated particle's trigger time)
+  engine::Units units = engine::Units::kModel;  // what the figures with a unit are read in
 };
 RunFigures run_figures(const RunData& run);
 

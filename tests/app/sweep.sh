@@ -21,6 +21,13 @@ check "the TO of 20:24:2 is included and the seeds vary last" -- \
        "$(sed -n 13p s/sweep.csv | cut -d, -f1)" = "slope_angle=24_rain_intensity=2_seed=2"
 check "a plot per figure and varied parameter, with its script" -- \
   test -f s/plots/final_min_fs_vs_slope_angle.gp -a -f s/plots/final_min_fs_vs_rain_intensity.dat
+check "the axes carry the parameter's and the figure's units (sim1 reads cgs)" -- \
+  grep -qx "set xlabel 'slope_angle \[deg\]'" s/plots/max_kinetic_energy_vs_slope_angle.gp
+check "an energy axis in erg" -- \
+  grep -qx "set ylabel 'largest kinetic energy \[erg\]'" s/plots/max_kinetic_energy_vs_slope_angle.gp
+expect 0 "4 completed" -- "$bin" sweep sim1 --reading paper --vary cohesion=0.01,0.02 --seeds 1..2 "${small[@]}" --out sp
+check "the paper reading's axes in model units" -- \
+  grep -qx "set xlabel 'cohesion \[model units\]'" sp/plots/max_kinetic_energy_vs_cohesion.gp
 
 # Resume: nothing to do the second time; a point whose folder is unfinished runs again.
 expect 0 "12 of 12 points already complete: skipped" -- "$bin" sweep "${plan[@]}" --jobs 2 --out s
