@@ -1,9 +1,20 @@
 // Small parameter sets for engine tests: one particle, an active slope, plain molecular dynamics.
 #pragma once
 
+#include <cstring>
+
 #include "engine/params.hpp"
 
 namespace rainslide::test {
+
+// Bit for bit: same size and the same bytes (NaN equals NaN of the same bits, +0 is not -0).
+template <class A>
+bool same_bits(const A& a, const A& b) {
+  using T = typename A::Scalar;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(T) * static_cast<std::size_t>(a.size())) == 0;
+}
+inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Simulation 1 under the paper's literal reading (g = 9.81, eps = 1e-3, Eq. 5 unbounded, no runout
 // zone): the mechanics tests below are about the integrator, the forces and Eq. 2, not the water.

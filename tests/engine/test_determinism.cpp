@@ -6,6 +6,7 @@
 #include "engine_test_support.hpp"
 
 using namespace rainslide;
+using test::same_bits;
 
 namespace {
 
@@ -15,11 +16,6 @@ engine::Simulation run(std::uint64_t seed) {
   engine::Simulation sim(p);
   for (int s = 0; s < 3000; ++s) sim.step();
   return sim;
-}
-
-bool same_bits(const engine::RealArray& a, const engine::RealArray& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 }  // namespace

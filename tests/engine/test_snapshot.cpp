@@ -8,15 +8,9 @@
 #include "engine_test_support.hpp"
 
 using namespace rainslide;
+using test::same_bits;
 
 namespace {
-
-template <class A>
-bool same_bits(const A& a, const A& b) {
-  using T = typename A::Scalar;
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(T) * static_cast<std::size_t>(a.size())) == 0;
-}
 
 template <class T>
 bool same_value(const T& a, const T& b) {

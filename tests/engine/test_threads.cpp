@@ -12,15 +12,9 @@
 #include "engine_test_support.hpp"
 
 using namespace rainslide;
+using test::same_bits;
 
 namespace {
-
-bool same_bits(const engine::RealArray& a, const engine::RealArray& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // A gas of n x n particles at unit spacing with random velocities, periodic both ways.
 engine::Simulation gas(int n, int threads) {

@@ -4,21 +4,15 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "engine/simulation.hpp"
+#include "engine_test_support.hpp"
 
 using namespace rainslide;
+using test::same_bits;
 
 namespace {
-
-bool same_bits(const engine::RealArray& a, const engine::RealArray& b) {
-  return a.size() == b.size() &&
-         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // The default reading on a slope too steep to hold: 70 x 70 = 4900 particles (two blocks of
 // the slope state's sums), an avalanche from the first steps, with a runout zone.
