@@ -439,15 +439,10 @@ Simulation::LocalState Simulation::local_state(int i) const {
     l.factor_of_safety = l.infinite_slope_factor_of_safety = std::numeric_limits<Real>::quiet_NaN();
     return l;
   }
-  // The accessors' formulas, with F^(s) + c' computed once.
-  const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-  l.balance.active_x = active_force_x(i, total_mass);
-  l.balance.active_y = particles_.fy[i];
-  const Real ax = l.balance.active_x, ay = l.balance.active_y;
-  l.balance.driving = std::sqrt(ax * ax + ay * ay);
-  l.balance.resisting = static_resistance(i);
-  l.balance.factor_of_safety = engine::factor_of_safety(l.balance.resisting, l.balance.driving);
+  // The accessors' formulas, with F^(s) + c' computed once (in force_balance).
+  l.balance = force_balance(i);
   l.factor_of_safety = l.balance.factor_of_safety;
+  const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
   l.infinite_slope_factor_of_safety =
       engine::factor_of_safety(l.balance.resisting, total_mass * g_sin_[i]);
   l.static_friction = static_friction_at(i);

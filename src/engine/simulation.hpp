@@ -68,8 +68,8 @@ class Simulation {
   // What a viewer is called with between the sub-steps of a step that integrates motion (after
   // each but the last): positions, velocities, forces and statuses are those of that sub-step,
   // the observables and the catalog still the last whole step's (and the slope state, if it
-  // was asked for after that step). It reads through the const
-  // accessors and changes nothing, so a step with a viewer has the bits of one without.
+  // was asked for after that step). It reads through the const accessors and changes nothing,
+  // so a step with a viewer has the bits of one without.
   using BetweenSubsteps = std::function<void(const Simulation&)>;
   void step(const BetweenSubsteps& between_substeps);
 
