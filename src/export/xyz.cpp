@@ -22,6 +22,10 @@ namespace rainslide::exporter {
 
 namespace {
 
+// A whole number a long holds: casting anything else to one (inf, 1e300, 2.5) is undefined, and
+// a fuzzer found "inf" as an id.
+bool is_whole(double v) { return std::abs(v) < 0x1p62 && v == std::floor(v); }
+
 // A string value of the comment line, quoted: '"' and '\\' escaped, and line breaks too, so a
 // scenario path with a newline cannot end the comment line early.
 void put_quoted(std::ostream& out, const std::string& text) {
@@ -371,6 +375,7 @@ bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warning
     real("rain_time", frame.rain_time);
     double events = -1;
     real("events", events);
+    if (!is_whole(events)) fail("events=" + pairs.find("events")->second + " is not a whole number");
     frame.events = static_cast<long>(events);
   } catch (const std::invalid_argument& e) {
     if (std::string_view(e.what()).starts_with(name_)) throw;
@@ -419,7 +424,10 @@ bool XyzFrameReader::next(XyzFrameData& frame, std::vector<std::string>* warning
       return v;
     };
     XyzParticle p;
-    p.id = static_cast<long>(value(id, 0, static_cast<double>(k)));
+    const double id_value = value(id, 0, static_cast<double>(k));
+    if (!is_whole(id_value))
+      fail("malformed particle line: id '" + fields[id->first] + "' is not a whole number");
+    p.id = static_cast<long>(id_value);
     p.x = value(pos, 0, 0);
     p.y = value(pos, 1, 0);
     p.vx = value(velo, 0, 0);

@@ -170,3 +170,32 @@ TEST_CASE("a start frame with two particles on one spot is a numerical failure, 
   engine::Simulation near(p, pair("1.5 0.5000000000001").particles);
   CHECK_THROWS_AS(near.step(), engine::NumericalError);
 }
+
+TEST_CASE("an id or an event count that is no whole number is refused at its line, in both readers",
+          "[export][xyz]") {
+  // A fuzzer's find: id "inf" reached a cast to long (undefined behaviour). 1e300 and 2.5 are
+  // no ids either, and events= counts.
+  const auto frame_text = [](const std::string& id, const std::string& events) {
+    return "1\nProperties=species:S:1:id:I:1:pos:R:3 Time=0 events=" + events + "\n" +
+           "H " + id + " 0.5 0.5 0.0\n";
+  };
+  for (const std::string id : {"inf", "1e300", "2.5", "-inf"}) {
+    INFO("id " << id);
+    std::istringstream in(frame_text(id, "0"));
+    exporter::XyzFrameReader reader(in, "f.xyz");
+    exporter::XyzFrameData frame;
+    CHECK_THROWS_WITH(reader.next(frame),
+                      Contains("f.xyz:3") && Contains("id '" + id + "' is not a whole number"));
+  }
+  std::istringstream huge(frame_text("7", "1e300"));
+  exporter::XyzFrameReader reader(huge, "f.xyz");
+  exporter::XyzFrameData frame;
+  CHECK_THROWS_WITH(reader.next(frame), Contains("events=1e300 is not a whole number"));
+  CHECK_THROWS_WITH(read(frame_text("1e300", "0")), Contains("is not a whole number"));
+  // A whole id reads as itself.
+  std::istringstream fine(frame_text("7", "3"));
+  exporter::XyzFrameReader good(fine, "f.xyz");
+  REQUIRE(good.next(frame));
+  CHECK(frame.particles.at(0).id == 7);
+  CHECK(frame.events == 3);
+}
