@@ -178,12 +178,14 @@ void Simulation::derive() {
                                params_.substeps_per_contact_period
                          : std::numeric_limits<Real>::infinity();
   slope_state_valid_ = false;
+  slope_changed();
 }
 
 // What the surface and the slope give under particle i: beyond the toe the ground is flat.
 // Also records the box around i within which all of that stays the same (its surface cell,
 // cut at the toe), so a move inside it needs no look-up.
 void Simulation::refresh_local(int i) {
+  slope_changed_at(i);
   const Real x = particles_.x[i], y = particles_.y[i];
   const int cx = surface_.cell_x(x), cy = surface_.cell_y(y);
   factor_[i] = surface_.friction_factor(cx, cy);
@@ -355,20 +357,25 @@ Real Simulation::infinite_slope_factor_of_safety(int i) const {
 }
 
 // In blocks of kMoverBlock particles on the step's threads, the blocks' sums added in order:
-// the same bits for any number of threads, and for one block those of a plain loop.
+// the same bits for any number of threads, and for one block those of a plain loop. Only the
+// blocks marked since the last call are summed again (slope_blocks_).
 const SlopeState& Simulation::slope_state() const {
   if (slope_state_valid_) return slope_state_;
-  struct Block {
-    Real factor_sum = 0, saturation_sum = 0, pressure_sum = 0, fs_sum = 0;
-    Real fs_min = std::numeric_limits<Real>::infinity();
-    Real max_pressure = 0;
-    int on_slope = 0, sloped = 0, below_one = 0, weakest = -1;
-  };
+  using Block = SlopeBlock;
   const int n = particles_.size();
-  std::vector<Block> blocks(static_cast<std::size_t>((n + kMoverBlock - 1) / kMoverBlock));
+  const std::size_t block_count = static_cast<std::size_t>((n + kMoverBlock - 1) / kMoverBlock);
+  std::vector<Block>& blocks = slope_blocks_;
+  if (blocks.size() != block_count) slope_blocks_stale_ = true;
+  blocks.resize(block_count);
+  slope_block_stale_.resize(block_count);
+  std::vector<int> stale;
+  for (std::size_t k = 0; k < block_count; ++k)
+    if (slope_blocks_stale_ || slope_block_stale_[k] != 0) stale.push_back(static_cast<int>(k));
   const RealArray& r_u = particles_.pore_pressure_ratio;
-  parallel_for(n, [&](int from, int to) {
-    Block& b = blocks[static_cast<std::size_t>(from / kMoverBlock)];
+  const auto sum_block = [&](int task) {
+    const int k = stale[static_cast<std::size_t>(task)];
+    const int from = k * kMoverBlock, to = std::min(n, from + kMoverBlock);
+    Block b;
     for (int i = from; i < to; ++i) {
       if (particles_.status[i] == ParticleStatus::kLeft) continue;
       ++b.on_slope;
@@ -386,7 +393,14 @@ const SlopeState& Simulation::slope_state() const {
         b.weakest = i;
       }
     }
-  });
+    blocks[static_cast<std::size_t>(k)] = b;
+  };
+  const int tasks = static_cast<int>(stale.size());
+  if (workers_ && tasks > 1) workers_->run(tasks, sum_block);
+  else
+    for (int t = 0; t < tasks; ++t) sum_block(t);
+  std::fill(slope_block_stale_.begin(), slope_block_stale_.end(), std::uint8_t{0});
+  slope_blocks_stale_ = false;
   SlopeState s;
   Block all;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
@@ -645,6 +659,7 @@ void Simulation::step(const BetweenSubsteps& between_substeps) {
                                               ? params_.rain_intensity
                                               : 1);
     strength_ = strength_now(params_, observables_.wetting);  // all else derive() sets is unchanged
+    slope_changed();  // strength and water (rain_and_check) change everywhere
   }
   // Water and strength changed: every resting particle is checked (Eq. 2). A quiet step's
   // triggers happen at its end, where the rain clock already is.
@@ -769,6 +784,7 @@ void Simulation::kick_and_drift(Real h) {
 
 void Simulation::leave(int i) {
   summary_valid_ = false;
+  slope_changed_at(i);
   particles_.status[i] = ParticleStatus::kLeft;
   total_water_ -= particles_.water[i];
   particles_.vx[i] = particles_.vy[i] = 0;
@@ -885,6 +901,7 @@ void Simulation::finish_step() {
 void Simulation::apply(const Command& command) {
   summary_valid_ = false;
   slope_state_valid_ = false;
+  slope_changed();
   if (const auto* set = std::get_if<SetParam>(&command)) {
     const ParamInfo* info = find_param(set->name);
     if (!info) throw std::invalid_argument(unknown_param_message(set->name));

@@ -250,6 +250,24 @@ class Simulation {
   std::vector<int> hit_asset_;
   mutable SlopeState slope_state_;
   mutable bool slope_state_valid_ = false;
+  // The slope state's sums per block of kMoverBlock particles by id, kept from one call to the
+  // next: a block is summed again only if something it reads changed since (a particle's
+  // surface look-up or its leaving marks its block; rain, a command or new parameters mark
+  // all). Each block's sums are a function of its particles alone, so the kept ones have the
+  // bits of a new pass.
+  struct SlopeBlock {
+    Real factor_sum = 0, saturation_sum = 0, pressure_sum = 0, fs_sum = 0;
+    Real fs_min = std::numeric_limits<Real>::infinity();
+    Real max_pressure = 0;
+    int on_slope = 0, sloped = 0, below_one = 0, weakest = -1;
+  };
+  mutable std::vector<SlopeBlock> slope_blocks_;
+  mutable std::vector<std::uint8_t> slope_block_stale_;  // 1: sum that block again
+  mutable bool slope_blocks_stale_ = true;               // sum every block again
+  void slope_changed_at(int i) {
+    if (!slope_blocks_stale_) slope_block_stale_[static_cast<std::size_t>(i / kMoverBlock)] = 1;
+  }
+  void slope_changed() { slope_blocks_stale_ = true; }
 };
 
 }  // namespace rainslide::engine

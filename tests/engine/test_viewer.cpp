@@ -148,3 +148,70 @@ TEST_CASE("the slope state in blocks on threads is a plain loop's, on any number
   CHECK(a.weakest_particle == weakest);
   CHECK(a.below_one == below);
 }
+
+namespace {
+
+// The slope state as a new pass over every block gives it: a copy told its rain again (a
+// command, which marks every block) sums them all.
+engine::SlopeState summed_anew(const engine::Simulation& sim) {
+  engine::Simulation copy = sim;
+  copy.apply(engine::SetRainIntensity{sim.params().rain_intensity});
+  return copy.slope_state();
+}
+
+bool same_state(const engine::SlopeState& a, const engine::SlopeState& b) {
+  return same_bits(a.mean_static_friction, b.mean_static_friction) &&
+         same_bits(a.mean_dynamic_friction, b.mean_dynamic_friction) &&
+         same_bits(a.mean_saturation, b.mean_saturation) &&
+         same_bits(a.mean_pore_pressure_ratio, b.mean_pore_pressure_ratio) &&
+         same_bits(a.max_pore_pressure_ratio, b.max_pore_pressure_ratio) &&
+         same_bits(a.min_factor_of_safety, b.min_factor_of_safety) &&
+         same_bits(a.mean_factor_of_safety, b.mean_factor_of_safety) &&
+         a.weakest_particle == b.weakest_particle && a.below_one == b.below_one;
+}
+
+}  // namespace
+
+TEST_CASE("the slope state kept per block is a new pass's, bit for bit", "[engine][viewer]") {
+  // 200 x 50 = 10 000 particles, three blocks of 4096 ids (ids run across the slope first, so
+  // a block is a band of about 82 columns); a slippery band across the two lower blocks slides
+  // over the toe and off the slope's end, while rain falls between the avalanche's steps.
+  engine::Params p = engine::preset("sim1");
+  p.grid_nx = 200;
+  p.grid_ny = 50;
+  p.slope_length = 203;
+  p.slope_width = 50;
+  p.toe = 200;
+  p.threads = 2;
+  engine::Simulation sim(p);
+  for (int s = 0; s < 20; ++s) sim.step();
+  // The upper band's ground made slippery (friction factor 0.05): it slides, the rest holds
+  // until pushed.
+  engine::Surface ground = sim.surface();
+  for (int cx = 0; cx < ground.nx(); ++cx)
+    if ((cx + 0.5) * ground.cell >= 150 && (cx + 0.5) * ground.cell < 170)
+      ground.friction_factor.row(cx).setConstant(0.05);
+  sim.apply(engine::PaintSurface{engine::SurfaceField::kFrictionFactor, ground.friction_factor});
+  int checked = 0, partial = 0, rain = 0;
+  for (int s = 0; s < 400; ++s) {
+    const double rain_time = sim.observables().rain_time;
+    sim.step();
+    rain += sim.observables().rain_time > rain_time;
+    // Read every step, as the timeseries writer does, or every third step.
+    if (sim.observables().moving > 0 && s % 3 != 0) continue;
+    bool in_block[3] = {false, false, false};
+    for (int i = 0; i < sim.particles().size(); ++i)
+      if (sim.particles().status[i] != engine::ParticleStatus::kResting) in_block[i / 4096] = true;
+    partial += !(in_block[0] && in_block[1] && in_block[2]) && sim.observables().moving > 0;
+    CHECK(same_state(sim.slope_state(), summed_anew(sim)));
+    ++checked;
+  }
+  double furthest = 0;
+  for (int i = 0; i < sim.particles().size(); ++i) furthest = std::max(furthest, sim.particles().x[i]);
+  INFO("checked " << checked << ", with movers in some blocks only " << partial << ", rain "
+                  << rain << ", furthest " << furthest << ", left " << sim.observables().left);
+  CHECK(partial > 20);
+  CHECK(rain > 20);
+  CHECK(furthest > p.toe);          // some crossed the toe (a new surface look-up)
+  CHECK(sim.observables().left > 0);  // and some left the slope
+}
