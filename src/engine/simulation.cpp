@@ -28,7 +28,8 @@ std::size_t Simulation::snapshot_bytes() const {
          heap_bytes_of(factor_, cohesion_, g_sin_, g_cos_, box_x_lo_, box_x_hi_, box_y_lo_,
                        box_y_hi_, total_mass_, inverse_mass_, mover_friction_factor_, movers_,
                        changed_, look_) +
-         heap_bytes_of(walls_, drain_level_, held_, asset_, hit_event_, hit_asset_) +
+         heap_bytes_of(walls_, drain_level_, held_, asset_, hit_event_, hit_asset_,
+                       slope_blocks_, slope_block_stale_) +
          interventions_heap_bytes(interventions_);
 }
 namespace {
@@ -345,9 +346,7 @@ bool Simulation::overcomes_resistance(int i) const {
 
 Real Simulation::factor_of_safety(int i) const {
   if (particles_.status[i] == ParticleStatus::kLeft) return std::numeric_limits<Real>::quiet_NaN();
-  const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-  const Real ax = active_force_x(i, total_mass), ay = particles_.fy[i];
-  return engine::factor_of_safety(static_resistance(i), std::sqrt(ax * ax + ay * ay));
+  return force_balance(i).factor_of_safety;
 }
 
 Real Simulation::infinite_slope_factor_of_safety(int i) const {
@@ -379,12 +378,18 @@ const SlopeState& Simulation::slope_state() const {
     for (int i = from; i < to; ++i) {
       if (particles_.status[i] == ParticleStatus::kLeft) continue;
       ++b.on_slope;
+      const Real saturation = saturation_at(i);
       b.factor_sum += factor_[i] * strength_.effective_fraction(r_u[i]);
-      b.saturation_sum += saturation_at(i);
+      b.saturation_sum += saturation;
       b.pressure_sum += r_u[i];
       b.max_pressure = std::max(b.max_pressure, r_u[i]);
       if (!(g_sin_[i] > 0)) continue;  // flat runout: nothing drives
-      const Real fs = infinite_slope_factor_of_safety(i);
+      // infinite_slope_factor_of_safety(i), with the saturation computed once.
+      const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
+      const Real fs = engine::factor_of_safety(
+          strength_.static_resistance(factor_[i], r_u[i], total_mass, g_cos_[i], cohesion_[i],
+                                      saturation),
+          total_mass * g_sin_[i]);
       ++b.sloped;
       b.fs_sum += fs;
       b.below_one += fs < 1;
