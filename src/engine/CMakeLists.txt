@@ -10,3 +10,9 @@ target_link_libraries(rainslide_engine PUBLIC Eigen3::Eigen Threads::Threads)
 # Values are unchanged, so results stay bit-identical.
 target_compile_options(rainslide_engine PRIVATE -fno-math-errno)
 rainslide_precompile(rainslide_engine)
+# The sanitizer build (Debug) compiles the engine at -O1: the tests spend most of their time in
+# it, and -O1 runs them in less than half the time of -O0 with the same sanitizer checks. The
+# rest stays at -O0, which compiles in about half the time of -O1.
+if(RAINSLIDE_SANITIZE AND CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(rainslide_engine PRIVATE -O1)
+endif()

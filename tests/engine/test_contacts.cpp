@@ -13,9 +13,9 @@ using engine::Real;
 
 namespace {
 
-// Release builds run the paper's whole horizon; the sanitizer build (ASan + UBSan at -O1, with
-// assertions, several times slower) a horizon past the first avalanches (Sim 1's start at
-// t = 977), with fewer busy steps.
+// Release builds run the paper's whole horizon; the sanitizer build (ASan + UBSan, the engine at
+// -O1, with assertions: several times slower) a horizon past the first avalanches (Sim 1's start
+// at t = 977), with fewer busy steps.
 #ifdef NDEBUG
 constexpr double kHorizon = 3000;
 constexpr int kBusySteps = 1000;
