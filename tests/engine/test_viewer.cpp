@@ -185,8 +185,8 @@ TEST_CASE("the slope state kept per block is a new pass's, bit for bit", "[engin
   p.threads = 2;
   engine::Simulation sim(p);
   for (int s = 0; s < 20; ++s) sim.step();
-  // The upper band's ground made slippery (friction factor 0.05): it slides, the rest holds
-  // until pushed.
+  // The ground of x in [150, 170) made slippery (friction factor 0.05): that band slides, the
+  // grains below it hold until pushed, and for many steps some blocks have no mover.
   engine::Surface ground = sim.surface();
   for (int cx = 0; cx < ground.nx(); ++cx)
     if ((cx + 0.5) * ground.cell >= 150 && (cx + 0.5) * ground.cell < 170)
