@@ -351,8 +351,16 @@ Real Simulation::factor_of_safety(int i) const {
 
 Real Simulation::infinite_slope_factor_of_safety(int i) const {
   if (particles_.status[i] == ParticleStatus::kLeft) return std::numeric_limits<Real>::quiet_NaN();
+  return infinite_slope_factor_of_safety(i, saturation_at(i));
+}
+
+// The same for a particle on the slope whose saturation is already known.
+Real Simulation::infinite_slope_factor_of_safety(int i, Real saturation) const {
   const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-  return engine::factor_of_safety(static_resistance(i), total_mass * g_sin_[i]);
+  return engine::factor_of_safety(
+      strength_.static_resistance(factor_[i], particles_.pore_pressure_ratio[i], total_mass,
+                                  g_cos_[i], cohesion_[i], saturation),
+      total_mass * g_sin_[i]);
 }
 
 // In blocks of kMoverBlock particles on the step's threads, the blocks' sums added in order:
@@ -360,10 +368,9 @@ Real Simulation::infinite_slope_factor_of_safety(int i) const {
 // blocks marked since the last call are summed again (slope_blocks_).
 const SlopeState& Simulation::slope_state() const {
   if (slope_state_valid_) return slope_state_;
-  using Block = SlopeBlock;
   const int n = particles_.size();
   const std::size_t block_count = static_cast<std::size_t>((n + kMoverBlock - 1) / kMoverBlock);
-  std::vector<Block>& blocks = slope_blocks_;
+  std::vector<SlopeBlock>& blocks = slope_blocks_;
   if (blocks.size() != block_count) slope_blocks_stale_ = true;
   blocks.resize(block_count);
   slope_block_stale_.resize(block_count);
@@ -374,7 +381,7 @@ const SlopeState& Simulation::slope_state() const {
   const auto sum_block = [&](int task) {
     const int k = stale[static_cast<std::size_t>(task)];
     const int from = k * kMoverBlock, to = std::min(n, from + kMoverBlock);
-    Block b;
+    SlopeBlock b;
     for (int i = from; i < to; ++i) {
       if (particles_.status[i] == ParticleStatus::kLeft) continue;
       ++b.on_slope;
@@ -384,12 +391,7 @@ const SlopeState& Simulation::slope_state() const {
       b.pressure_sum += r_u[i];
       b.max_pressure = std::max(b.max_pressure, r_u[i]);
       if (!(g_sin_[i] > 0)) continue;  // flat runout: nothing drives
-      // infinite_slope_factor_of_safety(i), with the saturation computed once.
-      const Real total_mass = particles_.dry_mass[i] + particles_.water[i];
-      const Real fs = engine::factor_of_safety(
-          strength_.static_resistance(factor_[i], r_u[i], total_mass, g_cos_[i], cohesion_[i],
-                                      saturation),
-          total_mass * g_sin_[i]);
+      const Real fs = infinite_slope_factor_of_safety(i, saturation);
       ++b.sloped;
       b.fs_sum += fs;
       b.below_one += fs < 1;
@@ -407,9 +409,9 @@ const SlopeState& Simulation::slope_state() const {
   std::fill(slope_block_stale_.begin(), slope_block_stale_.end(), std::uint8_t{0});
   slope_blocks_stale_ = false;
   SlopeState s;
-  Block all;
+  SlopeBlock all;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
-    const Block& b = blocks[k];
+    const SlopeBlock& b = blocks[k];
     const bool first = k == 0;
     all.factor_sum = first ? b.factor_sum : all.factor_sum + b.factor_sum;
     all.saturation_sum = first ? b.saturation_sum : all.saturation_sum + b.saturation_sum;

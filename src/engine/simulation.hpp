@@ -176,6 +176,7 @@ class Simulation {
   void compute_forces_sparse();
   void update_status();
   [[nodiscard]] Real static_resistance(int i) const;
+  [[nodiscard]] Real infinite_slope_factor_of_safety(int i, Real saturation) const;
   [[nodiscard]] bool overcomes_resistance(int i) const;
   bool try_trigger(int i);
   void leave(int i);
