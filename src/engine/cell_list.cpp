@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "engine/cell_grid.hpp"
@@ -40,7 +41,7 @@ Real PairPotential::stiffness(Real r) const {
 }
 
 std::size_t CellList::heap_bytes() const {
-  std::size_t bytes = engine::heap_bytes_of(cell_start_, order_, position_, force_, cell_of_, fill_,
+  std::size_t bytes = engine::heap_bytes_of(cell_start_, order_, position_, force_, slot_of_, fill_,
                                             position_built_) +
                       strips_.size() * sizeof(Strip);
   for (const Strip& s : strips_)
@@ -49,7 +50,11 @@ std::size_t CellList::heap_bytes() const {
   return bytes;
 }
 
-void CellList::build(const Particles& particles, const Domain& domain, Real cutoff, int strips) {
+// A counting sort into cells, stable in id: the ids are cut into `chunks` ranges (one task each
+// on the workers) that count their cells and then place their particles after the counts of the
+// cells before and of the lower ranges in the same cell, so the order is the same for any count.
+void CellList::build(const Particles& particles, const Domain& domain, Real cutoff, int strips,
+                     Workers* workers) {
   ncx_ = std::max(1, static_cast<int>(std::floor(domain.length / cutoff)));
   ncy_ = std::max(1, static_cast<int>(std::floor(domain.width / cutoff)));
   cell_x_ = domain.length / ncx_;
@@ -57,52 +62,81 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   const int n = particles.size();
   // 64-bit: validate() bounds the count (kSizeLimits.cells), this keeps the product exact.
   const std::size_t ncell = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(ncy_);
-  cell_start_.assign(ncell + 1, 0);
-  cell_of_.resize(static_cast<std::size_t>(n));
+  const int chunks = workers == nullptr ? 1 : std::clamp(workers->threads(), 1, std::max(1, n));
+  const auto chunk_begin = [&](int k) {
+    return static_cast<int>(static_cast<std::int64_t>(n) * k / chunks);
+  };
+  // fill_[k * ncell + c]: range k's particles in cell c, then where the next of them goes (a
+  // row per range, so the ranges' tasks never write the same cache line).
+  fill_.assign(ncell * static_cast<std::size_t>(chunks), 0);
+  slot_of_.resize(static_cast<std::size_t>(n));
   const Real inv_x = 1 / cell_x_, inv_y = 1 / cell_y_;
   // Locals: the int stores below could otherwise alias ncx_ and ncy_.
   const int ncx = ncx_, ncy = ncy_;
   const ParticleStatus* status = particles.status.data();
   const Real* px = particles.x.data();
   const Real* py = particles.y.data();
-  int* cell_of = cell_of_.data();
-  int* count = cell_start_.data() + 1;
-  int active = 0;
-  for (int i = 0; i < n; ++i) {
-    if (status[i] == ParticleStatus::kLeft) {
-      cell_of[i] = -1;
-      continue;
+  int* slot_of = slot_of_.data();  // the particle's cell until it is placed
+  int* fill = fill_.data();
+  const auto count_cells = [&](int k) {
+    int* its_fill = fill + static_cast<std::size_t>(k) * ncell;
+    for (int i = chunk_begin(k), end = chunk_begin(k + 1); i < end; ++i) {
+      if (status[i] == ParticleStatus::kLeft) {
+        slot_of[i] = -1;
+        continue;
+      }
+      // Truncation, not floor: they differ only below 0, where the clamp gives 0 either way.
+      const int cx = std::clamp(static_cast<int>(px[i] * inv_x), 0, ncx - 1);
+      const int cy = std::clamp(static_cast<int>(py[i] * inv_y), 0, ncy - 1);
+      const int c = cx * ncy + cy;
+      slot_of[i] = c;
+      ++its_fill[c];
     }
-    // Truncation, not floor: they differ only below 0, where the clamp gives 0 either way.
-    const int cx = std::clamp(static_cast<int>(px[i] * inv_x), 0, ncx - 1);
-    const int cy = std::clamp(static_cast<int>(py[i] * inv_y), 0, ncy - 1);
-    const int c = cx * ncy + cy;
-    cell_of[i] = c;
-    ++count[c];
-    ++active;
+  };
+  if (chunks > 1) workers->run(chunks, count_cells);
+  else count_cells(0);
+  cell_start_.resize(ncell + 1);
+  int active = 0;
+  for (std::size_t c = 0; c < ncell; ++c) {
+    cell_start_[c] = active;
+    for (int k = 0; k < chunks; ++k) {
+      int& slot = fill[static_cast<std::size_t>(k) * ncell + c];
+      const int here = slot;
+      slot = active;
+      active += here;
+    }
   }
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_start_[ncell] = active;
   order_.resize(static_cast<std::size_t>(active));
   cut_strips(strips);
   // Four sentinels per strip after the particles, far apart and far away: the ends of the
-  // padding pairs of its inner and outgoing lists.
+  // padding pairs of its inner and outgoing lists. The particles' force rows are zeroed with
+  // their strip's pairs (compute_forces).
   const std::size_t sentinels = 4 * strips_.size();
-  position_.assign(2 * (order_.size() + sentinels), 0);
-  for (std::size_t k = 0; k < sentinels; ++k)
-    position_[2 * (order_.size() + k)] = k % 2 == 0 ? -kSentinelDistance : kSentinelDistance;
-  force_.assign(position_.size(), 0);
-  fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
-  int* fill = fill_.data();
+  position_.resize(2 * (order_.size() + sentinels));
+  force_.resize(position_.size());
+  for (std::size_t k = 0; k < sentinels; ++k) {
+    const std::size_t at = 2 * (order_.size() + k);
+    position_[at] = k % 2 == 0 ? -kSentinelDistance : kSentinelDistance;
+    position_[at + 1] = 0;
+    force_[at] = force_[at + 1] = 0;
+  }
   int* order = order_.data();
   Real* position = position_.data();
-  for (int i = 0; i < n; ++i) {
-    const int c = cell_of[i];
-    if (c < 0) continue;
-    const int k = fill[c]++;
-    order[k] = i;
-    position[2 * k] = px[i];
-    position[2 * k + 1] = py[i];
-  }
+  const auto place = [&](int k) {
+    int* its_fill = fill + static_cast<std::size_t>(k) * ncell;
+    for (int i = chunk_begin(k), end = chunk_begin(k + 1); i < end; ++i) {
+      const int c = slot_of[i];
+      if (c < 0) continue;
+      const int at = its_fill[c]++;
+      order[at] = i;
+      slot_of[i] = at;
+      position[2 * at] = px[i];
+      position[2 * at + 1] = py[i];
+    }
+  };
+  if (chunks > 1) workers->run(chunks, place);
+  else place(0);
 }
 
 // Columns into about `strips` strips of equal particle counts (fewer when columns are few or
@@ -352,7 +386,8 @@ Real CellList::add_strip_forces(int index, const PairPotential& potential, const
 }
 
 Real CellList::compute_forces(Particles& particles, const PairPotential& potential,
-                              const Domain& domain, bool want_energy, Workers* workers) {
+                              const Domain& domain, bool want_energy, Workers* workers,
+                              bool scatter) {
   // The energy is summed over the one-strip list; four strips per thread balance the load.
   const int strips = workers == nullptr || want_energy ? 1 : 4 * workers->threads();
   if (strips != requested_strips_ || !gather_if_valid(particles, domain, potential.cutoff, workers)) {
@@ -363,13 +398,22 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     if ((domain.periodic_x && domain.length < 3 * reach) ||
         (domain.periodic_y && domain.width < 3 * reach))
       skin_ = 0;
-    build(particles, domain, potential.cutoff + skin_, strips);
+    build(particles, domain, potential.cutoff + skin_, strips, workers);
+    position_built_.resize(position_.size());
+    const std::size_t placed = 2 * order_.size();
+    std::copy(position_.begin() + static_cast<std::ptrdiff_t>(placed), position_.end(),
+              position_built_.begin() + static_cast<std::ptrdiff_t>(placed));
     const auto make = [&](int s) {
-      make_pairs(strips_[static_cast<std::size_t>(s)], s, domain, potential.cutoff + skin_);
+      Strip& strip = strips_[static_cast<std::size_t>(s)];
+      const auto from = static_cast<std::ptrdiff_t>(2 * strip.begin);
+      const auto to = static_cast<std::ptrdiff_t>(2 * strip.end);
+      std::fill(force_.begin() + from, force_.begin() + to, Real{0});
+      std::copy(position_.begin() + from, position_.begin() + to, position_built_.begin() + from);
+      make_pairs(strip, s, domain, potential.cutoff + skin_);
     };
     if (workers != nullptr) workers->run(static_cast<int>(strips_.size()), make);
-    else make(0);
-    position_built_ = position_;
+    else
+      for (int s = 0; s < static_cast<int>(strips_.size()); ++s) make(s);
     cutoff_ = potential.cutoff;
     domain_ = domain;
   }
@@ -397,25 +441,29 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
     energy = pair_energy(potential, open, only.inner.list(), position_.data()) +
              pair_energy(potential, domain, only.wrapped.list(), position_.data());
   }
-  if (order_.size() != static_cast<std::size_t>(particles.size())) {  // some are off the list
-    particles.fx.setZero();
-    particles.fy.setZero();
-  }
-  const int* order = order_.data();
+  // Back to id order by ranges of ids: each thread writes its own stretch of fx and fy.
+  if (!scatter) return energy;
+  const int n = particles.size();
+  const auto scatter_range = [&](int s) {
+    scatter_forces(particles, static_cast<int>(static_cast<std::int64_t>(n) * s / count),
+                   static_cast<int>(static_cast<std::int64_t>(n) * (s + 1) / count));
+  };
+  if (workers != nullptr) workers->run(count, scatter_range);
+  else
+    for (int s = 0; s < count; ++s) scatter_range(s);
+  return energy;
+}
+
+void CellList::scatter_forces(Particles& particles, int begin, int end) const {
+  const int* slot_of = slot_of_.data();
   const Real* force = force_.data();
   Real* fx = particles.fx.data();
   Real* fy = particles.fy.data();
-  const auto scatter = [&](int s) {
-    const Strip& strip = strips_[static_cast<std::size_t>(s)];
-    for (int k = strip.begin; k < strip.end; ++k) {
-      fx[order[k]] = force[2 * k];
-      fy[order[k]] = force[2 * k + 1];
-    }
-  };
-  if (workers != nullptr) workers->run(count, scatter);
-  else
-    for (int s = 0; s < count; ++s) scatter(s);
-  return energy;
+  for (int i = begin; i < end; ++i) {
+    const int k = slot_of[i];
+    fx[i] = k < 0 ? 0 : force[2 * k];
+    fy[i] = k < 0 ? 0 : force[2 * k + 1];
+  }
 }
 
 ClosestPair closest_pair(const Particles& particles, const Domain& domain, Real reach) {

@@ -27,8 +27,13 @@ class CellList {
   // Rebuilds for the current positions and computes interaction forces into particles.fx/fy,
   // on workers' threads when given. Returns the potential energy when want_energy (else 0;
   // the energy is summed by one thread, in the one-strip list's order).
+  // With scatter false the forces stay in cell order until scatter_forces() has been called for
+  // every id (before the next compute_forces).
   Real compute_forces(Particles& particles, const PairPotential& potential, const Domain& domain,
-                      bool want_energy, Workers* workers = nullptr);
+                      bool want_energy, Workers* workers = nullptr, bool scatter = true);
+  // The last compute_forces' forces of ids [begin, end) into particles.fx/fy (0 for those off
+  // the list).
+  void scatter_forces(Particles& particles, int begin, int end) const;
   // [length^2] The smallest squared separation of a pair in the last compute_forces.
   [[nodiscard]] Real closest2() const { return closest2_; }
   // Which vector instructions the pair loop uses (all give the same bits; for tests).
@@ -57,7 +62,8 @@ class CellList {
     Real closest2 = 0;    // of its pairs, in the last force pass
   };
 
-  void build(const Particles& particles, const Domain& domain, Real reach, int strips);
+  void build(const Particles& particles, const Domain& domain, Real reach, int strips,
+             Workers* workers);
   void cut_strips(int strips);
   void make_pairs(Strip& strip, int index, const Domain& domain, Real reach);
   bool gather_if_valid(const Particles& particles, const Domain& domain, Real cutoff,
@@ -74,8 +80,8 @@ class CellList {
   // strip (the padding pairs' ends). Positions of a kept list are unwrapped (see
   // gather_if_valid).
   std::vector<Real> position_, force_;
-  std::vector<int> cell_of_;       // per particle id, its cell (-1 if off the list)
-  std::vector<int> fill_;          // scratch of build()
+  std::vector<int> slot_of_;       // per particle id, its index in order_ (-1 if off the list)
+  std::vector<int> fill_;          // scratch of build(): per cell and range of ids
   std::vector<Strip> strips_;
   int requested_strips_ = 0;       // what the last build was asked for
   SimdPath simd_path_ = SimdPath::kAuto;

@@ -298,14 +298,15 @@ MotionBound larger(MotionBound a, const MotionBound& b) {
 
 int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
                    Real half_step, Real step, Real length, Real width, bool look_at_all,
-                   int* look, Workers* workers) {
+                   int* look, Workers* workers, const BlockLooks& in_block) {
   // Block b writes its looks from look + b * kMoverBlock (never more than its movers), then the
   // lists are closed up in block order: ascending, as one pass would write them.
   std::vector<int> looks(static_cast<std::size_t>(blocks_of(movers)), 0);
   over_blocks(movers, workers, [&](int b) {
-    looks[static_cast<std::size_t>(b)] =
-        kick_and_drift_block(arrays, block_of(movers, b), dynamic_friction, half_step, step,
-                             length, width, look_at_all, look + b * kMoverBlock);
+    int* its_looks = look + b * kMoverBlock;
+    const int count = kick_and_drift_block(arrays, block_of(movers, b), dynamic_friction,
+                                           half_step, step, length, width, look_at_all, its_looks);
+    looks[static_cast<std::size_t>(b)] = in_block ? in_block(its_looks, count) : count;
   });
   int count = looks.empty() ? 0 : looks[0];
   for (std::size_t b = 1; b < looks.size(); ++b) {
@@ -317,14 +318,16 @@ int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_fri
 
 KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
                                     Real dynamic_friction, Real half_step,
-                                    Real velocity_threshold2, Workers* workers) {
-  if (movers.count <= kMoverBlock)
-    return kick_summary_block(arrays, movers, dynamic_friction, half_step, velocity_threshold2);
+                                    Real velocity_threshold2, Workers* workers,
+                                    const BlockStart& before_block) {
+  const auto one_block = [&](MoverSet block) {
+    if (before_block && block.ids == nullptr) before_block(block.first, block.count);
+    return kick_summary_block(arrays, block, dynamic_friction, half_step, velocity_threshold2);
+  };
+  if (movers.count <= kMoverBlock) return one_block(movers);
   std::vector<KickSummary> parts(static_cast<std::size_t>(blocks_of(movers)));
-  over_blocks(movers, workers, [&](int b) {
-    parts[static_cast<std::size_t>(b)] = kick_summary_block(
-        arrays, block_of(movers, b), dynamic_friction, half_step, velocity_threshold2);
-  });
+  over_blocks(movers, workers,
+              [&](int b) { parts[static_cast<std::size_t>(b)] = one_block(block_of(movers, b)); });
   KickSummary sum = parts[0];
   for (std::size_t b = 1; b < parts.size(); ++b) {
     sum.bound = larger(sum.bound, parts[b].bound);

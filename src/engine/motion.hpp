@@ -3,6 +3,8 @@
 // SIMD (AVX2 where the CPU has it); every path gives the same bits.
 #pragma once
 
+#include <functional>
+
 #include "engine/params.hpp"
 #include "engine/workers.hpp"
 
@@ -45,10 +47,13 @@ inline constexpr int kMoverBlock = 4096;
 // half_step (Eqs. 10-12; friction stops a particle rather than reversing it; dynamic_friction
 // is mu_d before the local factor), then r += v step (Eq. 13). Writes to look, ascending, the
 // movers that left [0, length) x [0, width) or their surface box (every mover when
-// look_at_all), and returns how many.
+// look_at_all), and returns how many. With `in_block`, each block's task hands its looks to
+// in_block(looks, count) right after its pass, which keeps at the front, in order, those that
+// still need a look of the caller's and returns how many; only those are written to look.
+using BlockLooks = std::function<int(int* looks, int count)>;
 int kick_and_drift(const MotionArrays& arrays, MoverSet movers, Real dynamic_friction,
                    Real half_step, Real step, Real length, Real width, bool look_at_all,
-                   int* look, Workers* workers = nullptr);
+                   int* look, Workers* workers = nullptr, const BlockLooks& in_block = {});
 
 // Sums over movers, added in the order of the SIMD lanes on every path: the k-th mover of the
 // pass into partial sum k mod 4, then (p0 + p1) + (p2 + p3). Four short chains of additions
@@ -71,6 +76,10 @@ struct MotionBound {
 // The second half kick of a sub-step with what follows it read off in the same pass: the bound
 // for the next sub-step, the movers' kinetic energy and summed speed (added as LaneSums), and
 // how many are not faster than the stopping threshold.
+// Called in a block's task before its pass, with the block's first id and its size, when the
+// movers are a range of ids (MoverSet::ids null): work on the block's own data that the pass
+// reads, done on the core that reads it next.
+using BlockStart = std::function<void(int first, int count)>;
 struct KickSummary {
   MotionBound bound;
   Real kinetic_energy = 0;  // [mass length^2/time^2] sum of (m + w) v^2 / 2
@@ -80,7 +89,8 @@ struct KickSummary {
 [[nodiscard]] KickSummary half_kick_and_summarise(const MotionArrays& arrays, MoverSet movers,
                                                   Real dynamic_friction, Real half_step,
                                                   Real velocity_threshold2,
-                                                  Workers* workers = nullptr);
+                                                  Workers* workers = nullptr,
+                                                  const BlockStart& before_block = {});
 
 // sum over k in [0, count) of value(k), added as kick_and_summarise adds its sums: LaneSums
 // within blocks of kMoverBlock, the blocks' totals in order.

@@ -296,15 +296,17 @@ bool Simulation::bulk_motion() const {
   return movers_.size() * 8 > static_cast<std::size_t>(particles_.size() - left_count_);
 }
 
-void Simulation::compute_forces() {
+bool Simulation::compute_forces() {
   // Many movers: one half-shell pass over all pairs beats neighbourhood queries.
   if (bulk_motion()) {
-    cells_.compute_forces(particles_, potential_, domain(), false, workers_.get());
+    const bool deferred = mover_set().ids == nullptr;
+    cells_.compute_forces(particles_, potential_, domain(), false, workers_.get(), !deferred);
     closest2_ = std::min(closest2_, cells_.closest2());
     rest_.mark_all_perturbed();
-  } else {
-    compute_forces_sparse();
+    return deferred;
   }
+  compute_forces_sparse();
+  return false;
 }
 
 Real Simulation::static_friction() const { return strength_.static_friction; }
@@ -726,9 +728,13 @@ void Simulation::integrate(Real duration, const BetweenSubsteps& between_substep
     }
     // Velocity Verlet, Eqs. 13-14, with dynamic friction inside each half kick.
     kick_and_drift(h);
-    compute_forces();
+    const bool forces_in_cells = compute_forces();
+    const BlockStart fetch_forces = [&](int first, int count) {
+      cells_.scatter_forces(particles_, first, first + count);
+    };
     summary_ = half_kick_and_summarise(motion_arrays(), mover_set(), strength_.dynamic_friction,
-                                       h / 2, velocity_threshold2(), workers_.get());
+                                       h / 2, velocity_threshold2(), workers_.get(),
+                                       forces_in_cells ? fetch_forces : BlockStart{});
     summary_valid_ = true;
     if (spatial_ && !walls_.empty()) hold_at_walls();
     elapsed_in_step_ += h;
@@ -775,14 +781,31 @@ MoverSet Simulation::mover_set() const {
 void Simulation::kick_and_drift(Real h) {
   if (bulk_motion()) grid_stale_ = true;
   look_.resize(static_cast<std::size_t>(particles_.size()) + 4);  // + lanes of the compaction
-  const int looks =
-      engine::kick_and_drift(motion_arrays(), mover_set(), strength_.dynamic_friction, h / 2, h,
-                             params_.slope_length, params_.slope_width, !grid_stale_,
-                             look_.data(), workers_.get());
+  // Without the linked cells to keep or interventions to meet, a look touches only the particle
+  // itself (and its slope block's mark), so each block's task takes its own, and only those
+  // leaving the slope come back for the serial part.
+  const bool looks_in_blocks = grid_stale_ && !spatial_;
+  const BlockLooks only_leavers = [&](int* looks, int count) {
+    int leaving = 0;
+    for (int k = 0; k < count; ++k) {
+      const int i = looks[k];
+      if (!keep_inside(params_, particles_.x[i], particles_.y[i], particles_.vx[i],
+                       particles_.vy[i]))
+        looks[leaving++] = i;
+      else
+        refresh_local_if_moved(i);
+    }
+    return leaving;
+  };
+  const int looks = engine::kick_and_drift(
+      motion_arrays(), mover_set(), strength_.dynamic_friction, h / 2, h, params_.slope_length,
+      params_.slope_width, !grid_stale_, look_.data(), workers_.get(),
+      looks_in_blocks ? only_leavers : BlockLooks{});
   bool someone_left = false;
   for (int k = 0; k < looks; ++k) {
     const int i = look_[k];
-    apply_boundaries(i);
+    if (looks_in_blocks) leave(i);
+    else apply_boundaries(i);
     someone_left = someone_left || particles_.status[i] == ParticleStatus::kLeft;
   }
   if (someone_left)

@@ -2,6 +2,7 @@
 // Mohr-Coulomb trigger, Verlet. The order of the step lives here; each job in a file of its own.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -172,7 +173,9 @@ class Simulation {
     return params_.velocity_threshold * params_.velocity_threshold;
   }
   void kick_and_drift(Real h);
-  void compute_forces();
+  // Returns true when the forces were left in cell order for the second half kick's blocks to
+  // fetch (everyone moves: cells_.scatter_forces of each block of ids in its task).
+  bool compute_forces();
   void compute_forces_sparse();
   void update_status();
   [[nodiscard]] Real static_resistance(int i) const;
@@ -266,7 +269,10 @@ class Simulation {
   mutable std::vector<std::uint8_t> slope_block_stale_;  // 1: sum that block again
   mutable bool slope_blocks_stale_ = true;               // sum every block again
   void slope_changed_at(int i) {
-    if (!slope_blocks_stale_) slope_block_stale_[static_cast<std::size_t>(i / kMoverBlock)] = 1;
+    // Atomic: the looks of several blocks of movers may mark one block at once.
+    if (!slope_blocks_stale_)
+      std::atomic_ref(slope_block_stale_[static_cast<std::size_t>(i / kMoverBlock)])
+          .store(1, std::memory_order_relaxed);
   }
   void slope_changed() { slope_blocks_stale_ = true; }
 };

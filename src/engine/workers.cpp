@@ -4,15 +4,17 @@
 #include "engine/workers.hpp"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace rainslide::engine {
 namespace {
 constexpr int kSpins = 4000;
 }  // namespace
 
-Workers::Workers(int threads) : threads_(std::max(1, threads)) {
+Workers::Workers(int threads)
+    : threads_(std::max(1, threads)), runs_(std::make_unique<Run[]>(static_cast<std::size_t>(threads_))) {
   pool_.reserve(static_cast<std::size_t>(threads_ - 1));
-  for (int k = 1; k < threads_; ++k) pool_.emplace_back([this] { worker_loop(); });
+  for (int k = 1; k < threads_; ++k) pool_.emplace_back([this, k] { worker_loop(k); });
 }
 
 Workers::~Workers() {
@@ -22,11 +24,14 @@ Workers::~Workers() {
   for (auto& t : pool_) t.join();
 }
 
-void Workers::take_tasks() {
-  for (int t = next_.fetch_add(1); t < tasks_; t = next_.fetch_add(1)) task_(context_, t);
+void Workers::take_tasks(int self) {
+  for (int k = 0; k < threads_; ++k) {  // its own run first, then the others' leftovers
+    Run& run = runs_[static_cast<std::size_t>((self + k) % threads_)];
+    for (int t = run.next.fetch_add(1); t < run.end; t = run.next.fetch_add(1)) task_(context_, t);
+  }
 }
 
-void Workers::worker_loop() {
+void Workers::worker_loop(int self) {
   unsigned seen = 0;
   for (;;) {
     unsigned now = generation_.load(std::memory_order_acquire);
@@ -40,7 +45,7 @@ void Workers::worker_loop() {
     }
     seen = now;
     if (stop_.load()) return;
-    take_tasks();
+    take_tasks(self);
     busy_.fetch_sub(1, std::memory_order_acq_rel);
     busy_.notify_one();
   }
@@ -51,11 +56,16 @@ void Workers::run_erased(int tasks, Task task, const void* context) {
   task_ = task;
   context_ = context;
   tasks_ = tasks;
-  next_.store(0, std::memory_order_relaxed);
+  for (int k = 0; k < threads_; ++k) {
+    Run& run = runs_[static_cast<std::size_t>(k)];
+    run.next.store(static_cast<int>(static_cast<std::int64_t>(tasks) * k / threads_),
+                   std::memory_order_relaxed);
+    run.end = static_cast<int>(static_cast<std::int64_t>(tasks) * (k + 1) / threads_);
+  }
   busy_.store(threads_ - 1, std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
-  take_tasks();
+  take_tasks(0);
   // Every worker leaves the pass before the next one is published: none can still be reading
   // task_ or tasks_ when they change.
   for (int spin = 0;; ++spin) {

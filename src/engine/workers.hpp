@@ -1,7 +1,10 @@
 // A fixed set of threads that run the independent tasks of one pass of the step (a strip of
 // cells, a block of particles). The caller takes part, so Workers(1) has no thread at all.
-// Which thread runs which task is left to chance; callers make every task write only its own
-// data and combine the tasks' results in task order, so the bits never depend on the count.
+// Thread k first runs the k-th of T equal runs of consecutive tasks, so a pass over the same
+// tasks runs each where the last one did (its data still in that core's cache), then helps
+// with what is left of the others. Which thread ran a task is still left to chance: callers
+// make every task write only its own data and combine the tasks' results in task order, so the
+// bits never depend on the count.
 #pragma once
 
 #include <atomic>
@@ -42,8 +45,8 @@ class Workers {
  private:
   using Task = void (*)(const void*, int);
   void run_erased(int tasks, Task task, const void* context);
-  void worker_loop();
-  void take_tasks();
+  void worker_loop(int self);
+  void take_tasks(int self);
 
   int threads_;
   std::mutex turn_;  // one pass at a time
@@ -52,7 +55,13 @@ class Workers {
   Task task_ = nullptr;
   const void* context_ = nullptr;
   int tasks_ = 0;
-  std::atomic<int> next_{0};        // the next task to claim
+  // Per thread: the next task of its own run and the end of that run (a line each: the
+  // threads claim from them at once).
+  struct alignas(64) Run {
+    std::atomic<int> next{0};
+    int end = 0;
+  };
+  std::unique_ptr<Run[]> runs_;
   std::atomic<int> busy_{0};        // workers still inside the current pass
   std::atomic<unsigned> generation_{0};
   std::atomic<bool> stop_{false};

@@ -145,3 +145,35 @@ TEST_CASE("an avalanche on an open slope runs on 1, 2, 3 and 4 threads to the sa
     require_same_run(one, many);
   }
 }
+
+TEST_CASE("an avalanche of more than one block of movers runs out on 1, 2, 3 and 4 threads to "
+          "the same bits",
+          "[engine][threads]") {
+  // 75 x 75 = 5 625 particles on a steep open slope: most of them slide at once, so the movers
+  // are more than one block of the passes, and those that cross the lower edge leave while the
+  // blocks' tasks look at the others.
+  const auto slope = [](int threads) {
+    engine::Params p = test::active_slope(75, 90);
+    p.slope_angle = 60;
+    p.cohesion = p.cohesion_noise = 0;
+    p.threads = threads;
+    return engine::Simulation(p);
+  };
+  engine::Simulation one = slope(1);
+  int most_moving = 0, left_while_many = 0;
+  for (int s = 0; s < 400; ++s) {
+    const int left_before = one.observables().left;
+    one.step();
+    const int moving = one.observables().moving;
+    most_moving = std::max(most_moving, moving);
+    if (moving > engine::kMoverBlock && one.observables().left > left_before) ++left_while_many;
+  }
+  REQUIRE(most_moving > engine::kMoverBlock);
+  REQUIRE(left_while_many > 0);
+  for (int threads = 2; threads <= 4; ++threads) {
+    INFO("threads " << threads);
+    engine::Simulation many = slope(threads);
+    for (int s = 0; s < 400; ++s) many.step();
+    require_same_run(one, many);
+  }
+}
