@@ -103,7 +103,7 @@ void add_run_options(CLI::App& app, CliRequest& request, std::vector<std::string
   app.add_option_function<int>(
          "--threads",
          [&sets](int threads) { sets.push_back("threads=" + std::to_string(threads)); },
-         "threads of the step (default 0: every core from 20000 particles up, one below); "
+         "threads of the step (default 0: every core from 10000 particles up, one below); "
          "every count gives the same results")
       ->type_name("INT")
       ->check(CLI::Range(0, engine::kMaxThreads));

@@ -121,7 +121,7 @@ const std::vector<Entry>& entries() {
     t.push_back(real("substeps_per_contact_period", &Params::substeps_per_contact_period, "", "fewest sub-steps per oscillation period of a contact at 2r", true));
     t.push_back(integer("max_substeps", &Params::max_substeps, "sub-steps per step before failing"));
     t.push_back(integer("threads", &Params::threads,
-                        "threads of the step (0: every core from 20000 particles up, one below); results are the same for any count"));
+                        "threads of the step (0: every core from 10000 particles up, one below); results are the same for any count"));
     t.push_back(boolean("time_scale_separation", &Params::time_scale_separation, "rain clock stops while anything slides", true));
     t.push_back({{"seed", ParamKind::kSeed, "", "seed of every random field and the rain", false, {}},
                  [](const Params& p) { return ParamValue{static_cast<Real>(p.seed)}; },

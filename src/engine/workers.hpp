@@ -69,7 +69,7 @@ class Workers {
 
 // Threads for n particles when asked for `requested` (0: automatic): the machine's cores from
 // kThreadedParticles particles up, one below (where a pass is too short to share).
-inline constexpr int kThreadedParticles = 20000;
+inline constexpr int kThreadedParticles = 10000;
 [[nodiscard]] int threads_for(int requested, int particles);
 
 }  // namespace rainslide::engine
