@@ -63,9 +63,7 @@ void CellList::build(const Particles& particles, const Domain& domain, Real cuto
   // 64-bit: validate() bounds the count (kSizeLimits.cells), this keeps the product exact.
   const std::size_t ncell = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(ncy_);
   const int chunks = workers == nullptr ? 1 : std::clamp(workers->threads(), 1, std::max(1, n));
-  const auto chunk_begin = [&](int k) {
-    return static_cast<int>(static_cast<std::int64_t>(n) * k / chunks);
-  };
+  const auto chunk_begin = [&](int k) { return run_begin(n, k, chunks); };
   // fill_[k * ncell + c]: range k's particles in cell c, then where the next of them goes (a
   // row per range, so the ranges' tasks never write the same cache line).
   fill_.assign(ncell * static_cast<std::size_t>(chunks), 0);
@@ -445,8 +443,7 @@ Real CellList::compute_forces(Particles& particles, const PairPotential& potenti
   if (!scatter) return energy;
   const int n = particles.size();
   const auto scatter_range = [&](int s) {
-    scatter_forces(particles, static_cast<int>(static_cast<std::int64_t>(n) * s / count),
-                   static_cast<int>(static_cast<std::int64_t>(n) * (s + 1) / count));
+    scatter_forces(particles, run_begin(n, s, count), run_begin(n, s + 1, count));
   };
   if (workers != nullptr) workers->run(count, scatter_range);
   else

@@ -4,7 +4,6 @@
 #include "engine/workers.hpp"
 
 #include <algorithm>
-#include <cstdint>
 
 namespace rainslide::engine {
 namespace {
@@ -58,9 +57,8 @@ void Workers::run_erased(int tasks, Task task, const void* context) {
   tasks_ = tasks;
   for (int k = 0; k < threads_; ++k) {
     Run& run = runs_[static_cast<std::size_t>(k)];
-    run.next.store(static_cast<int>(static_cast<std::int64_t>(tasks) * k / threads_),
-                   std::memory_order_relaxed);
-    run.end = static_cast<int>(static_cast<std::int64_t>(tasks) * (k + 1) / threads_);
+    run.next.store(run_begin(tasks, k, threads_), std::memory_order_relaxed);
+    run.end = run_begin(tasks, k + 1, threads_);
   }
   busy_.store(threads_ - 1, std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);

@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -66,6 +67,11 @@ class Workers {
   std::atomic<unsigned> generation_{0};
   std::atomic<bool> stop_{false};
 };
+
+// Where the k-th of `parts` runs of [0, count) as equal as can be begins (k = parts: count).
+[[nodiscard]] inline int run_begin(int count, int k, int parts) {
+  return static_cast<int>(static_cast<std::int64_t>(count) * k / parts);
+}
 
 // Threads for n particles when asked for `requested` (0: automatic): the machine's cores from
 // kThreadedParticles particles up, one below (where a pass is too short to share).
