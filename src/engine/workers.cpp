@@ -1,5 +1,5 @@
-// Workers: a pass is published with a generation number; each worker claims tasks with an
-// atomic counter until none is left. Waiting spins briefly (a pass of the step lasts
+// Workers: a pass is published with a generation number; each thread claims the tasks of its
+// own run, then of the others', with their atomic counters until none is left. Waiting spins briefly (a pass of the step lasts
 // microseconds), then sleeps on the atomic (futex), so idle threads cost nothing between runs.
 #include "engine/workers.hpp"
 
@@ -54,7 +54,6 @@ void Workers::run_erased(int tasks, Task task, const void* context) {
   const std::lock_guard lock(turn_);
   task_ = task;
   context_ = context;
-  tasks_ = tasks;
   for (int k = 0; k < threads_; ++k) {
     Run& run = runs_[static_cast<std::size_t>(k)];
     run.next.store(run_begin(tasks, k, threads_), std::memory_order_relaxed);
@@ -65,7 +64,7 @@ void Workers::run_erased(int tasks, Task task, const void* context) {
   generation_.notify_all();
   take_tasks(0);
   // Every worker leaves the pass before the next one is published: none can still be reading
-  // task_ or tasks_ when they change.
+  // task_ or the runs when they change.
   for (int spin = 0;; ++spin) {
     const int left = busy_.load(std::memory_order_acquire);
     if (left == 0) break;

@@ -55,7 +55,6 @@ class Workers {
   // The pass being run: published by bumping generation_, which the workers wait on.
   Task task_ = nullptr;
   const void* context_ = nullptr;
-  int tasks_ = 0;
   // Per thread: the next task of its own run and the end of that run (a line each: the
   // threads claim from them at once).
   struct alignas(64) Run {
