@@ -73,13 +73,14 @@ struct MotionBound {
 [[nodiscard]] MotionBound motion_bound(const MotionArrays& arrays, MoverSet movers,
                                        Workers* workers = nullptr);
 
-// The second half kick of a sub-step with what follows it read off in the same pass: the bound
-// for the next sub-step, the movers' kinetic energy and summed speed (added as LaneSums), and
-// how many are not faster than the stopping threshold.
 // Called in a block's task before its pass, with the block's first id and its size, when the
 // movers are a range of ids (MoverSet::ids null): work on the block's own data that the pass
 // reads, done on the core that reads it next.
 using BlockStart = std::function<void(int first, int count)>;
+
+// The second half kick of a sub-step with what follows it read off in the same pass: the bound
+// for the next sub-step, the movers' kinetic energy and summed speed (added as LaneSums), and
+// how many are not faster than the stopping threshold.
 struct KickSummary {
   MotionBound bound;
   Real kinetic_energy = 0;  // [mass length^2/time^2] sum of (m + w) v^2 / 2

@@ -1,6 +1,7 @@
 // Workers: a pass is published with a generation number; each thread claims the tasks of its
-// own run, then of the others', with their atomic counters until none is left. Waiting spins briefly (a pass of the step lasts
-// microseconds), then sleeps on the atomic (futex), so idle threads cost nothing between runs.
+// own run, then of the others', with their atomic counters until none is left. Waiting spins
+// briefly (a pass of the step lasts microseconds), then sleeps on the atomic (futex), so idle
+// threads cost nothing between runs.
 #include "engine/workers.hpp"
 
 #include <algorithm>
@@ -11,7 +12,8 @@ constexpr int kSpins = 4000;
 }  // namespace
 
 Workers::Workers(int threads)
-    : threads_(std::max(1, threads)), runs_(std::make_unique<Run[]>(static_cast<std::size_t>(threads_))) {
+    : threads_(std::max(1, threads)),
+      runs_(std::make_unique<Run[]>(static_cast<std::size_t>(threads_))) {
   pool_.reserve(static_cast<std::size_t>(threads_ - 1));
   for (int k = 1; k < threads_; ++k) pool_.emplace_back([this, k] { worker_loop(k); });
 }
