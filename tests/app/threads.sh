@@ -8,7 +8,7 @@
 #    of a sum changes them; then update that file in the commit that does it, with a line in its
 #    message saying why the bits changed (as Box2D's cross-platform determinism test asks).
 # Usage: threads.sh RAINSLIDE [--short]   (--short, under the sanitizers: a 40 x 40 avalanche
-# and no golden hash, whose full-size run takes minutes there)
+# and neither the small avalanche nor the golden hash, whose full-size runs take minutes there)
 set -u
 bin=$1
 short=${2:-}
