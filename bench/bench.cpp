@@ -3,10 +3,13 @@
 //                          CASE: sliding (everything slides), sim1 (Table 1 as it runs),
 //                          gas (2D WCA Lennard-Jones gas, for comparison with MD codes),
 //                          stream (the memory ceiling: a STREAM triad over 288 bytes per
-//                          particle, the footprint of the gas at N)
+//                          particle, the footprint of the gas at N),
+//                          log (a copy of a trigger log of N records, as a snapshot takes it,
+//                          against a copy of the vector of them)
 //                          THREADS: the step's threads (default 1; 0: the engine's choice)
 // Prints one line per run: case N steps seconds particle_steps_per_s substeps bytes_per_particle
-// threads (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass)
+// threads (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass;
+// for log: case N steps vector_copy_ms log_copy_ms, medians of STEPS copies)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -147,12 +150,39 @@ int stream(int n, long steps) {
   return 0;
 }
 
+// Copies of a trigger log of n records and of a vector of the same, the median of each.
+int trigger_log(int n, long copies) {
+  engine::TriggerLog log;
+  std::vector<engine::TriggerRecord> vector;
+  for (int k = 0; k < n; ++k) {
+    const engine::TriggerRecord r{0.01 * k, 0.01 * k, k % 250000, k / 100, 0.5 * k, 0.25 * k};
+    log.push_back(r);
+    vector.push_back(r);
+  }
+  const auto median_ms = [&](const auto& source) {
+    std::vector<double> ms;
+    for (long c = 0; c < copies; ++c) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto copy = source;
+      volatile std::size_t sink = copy.size();  // keeps the copy
+      (void)sink;
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    return ms[ms.size() / 2];
+  };
+  const double vector_ms = median_ms(vector), log_ms = median_ms(log);
+  std::printf("log %d %ld %.3f %.4f\n", n, copies, vector_ms, log_ms);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4 && argc != 5) {
     std::fprintf(stderr,
-                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream N STEPS [THREADS]\n",
+                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream|log N STEPS "
+                 "[THREADS]\n",
                  argv[0]);
     return 2;
   }
@@ -165,13 +195,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::string> cases = {"sliding", "sim1", "sim1_paper", "quiet",
-                                           "quiet_paper", "gas", "stream"};
+                                           "quiet_paper", "gas", "stream", "log"};
   if (n < 1 || steps < 1 || std::find(cases.begin(), cases.end(), which) == cases.end()) {
     std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|sim1_paper|quiet|quiet_paper|"
-                         "gas|stream, N >= 1, STEPS >= 1)\n");
+                         "gas|stream|log, N >= 1, STEPS >= 1)\n");
     return 2;
   }
   if (which == "stream") return stream(n, steps);
+  if (which == "log") return trigger_log(n, steps);
   const long before = resident_kib();
   engine::Simulation sim = which == "sliding"       ? make_sliding(n, threads)
                            : which == "sim1"        ? make_sim1(n, threads)

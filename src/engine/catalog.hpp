@@ -7,6 +7,7 @@
 #include "engine/heap_bytes.hpp"
 #include "engine/observables.hpp"
 #include "engine/particles.hpp"
+#include "engine/trigger_log.hpp"
 
 namespace rainslide::engine {
 
@@ -27,14 +28,16 @@ class EventCatalog {
   void record_hit(int asset, std::int64_t event, Real rain_time, Real dynamics_time, Real energy);
   [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
   [[nodiscard]] const std::vector<HitRecord>& hits() const { return hits_; }
-  [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return triggers_; }
+  [[nodiscard]] const TriggerLog& triggers() const { return triggers_; }
   [[nodiscard]] bool ongoing() const { return !events_.empty() && events_.back().ongoing(); }
-  // What a copy allocates.
-  [[nodiscard]] std::size_t heap_bytes() const { return engine::heap_bytes_of(events_, triggers_, hits_); }
+  // What a copy allocates (the trigger log's full chunks are shared, see trigger_log.hpp).
+  [[nodiscard]] std::size_t heap_bytes() const {
+    return engine::heap_bytes_of(events_, hits_) + triggers_.heap_bytes();
+  }
 
  private:
   std::vector<EventRecord> events_;
-  std::vector<TriggerRecord> triggers_;
+  TriggerLog triggers_;
   std::vector<HitRecord> hits_;
 };
 

@@ -85,7 +85,7 @@ class Simulation {
   [[nodiscard]] const Surface& surface() const { return surface_; }
   [[nodiscard]] const Observables& observables() const { return observables_; }
   [[nodiscard]] const std::vector<EventRecord>& events() const { return catalog_.events(); }
-  [[nodiscard]] const std::vector<TriggerRecord>& triggers() const { return catalog_.triggers(); }
+  [[nodiscard]] const TriggerLog& triggers() const { return catalog_.triggers(); }
   [[nodiscard]] const std::vector<HitRecord>& hits() const { return catalog_.hits(); }
   // The interventions in force, the assets, and their totals (interventions.hpp).
   [[nodiscard]] const Interventions& interventions() const { return interventions_; }
@@ -149,9 +149,11 @@ class Simulation {
 
   // A Simulation holds only values (arrays, vectors, plain structs; no pointer into itself, no
   // cache keyed by an address), so a copy is an exact snapshot: the copy and the original step
-  // on bit for bit alike. (The one exception, the threads of the step, hold no state: a copy
-  // shares them, and copies stepped at once take turns with them.) [bytes] What such a copy holds: the object and everything it
-  // allocates (particle arrays, surface fields, neighbour lists, rest forces, the catalog).
+  // on bit for bit alike. (Two exceptions hold no state of their own: the threads of the step,
+  // which a copy shares, and copies stepped at once take turns with; and the full chunks of the
+  // trigger log, which copies share read-only, see trigger_log.hpp.)
+  // [bytes] What such a copy allocates: the object, the particle arrays, surface fields,
+  // neighbour lists, rest forces and the catalog, but not the shared chunks of the trigger log.
   [[nodiscard]] std::size_t snapshot_bytes() const;
 
  private:
