@@ -5,11 +5,15 @@
 //                          stream (the memory ceiling: a STREAM triad over 288 bytes per
 //                          particle, the footprint of the gas at N),
 //                          log (a copy of a trigger log of N records, as a snapshot takes it,
-//                          against a copy of the vector of them)
+//                          against a copy of the vector of them),
+//                          snapshot (a copy of the engine of N grains once STEPS triggers are
+//                          logged: grains on a 60 degree slope without cohesion that stop at
+//                          once and trigger again)
 //                          THREADS: the step's threads (default 1; 0: the engine's choice)
 // Prints one line per run: case N steps seconds particle_steps_per_s substeps bytes_per_particle
 // threads (for stream: case N steps seconds bytes_per_s, counting 24 bytes per element and pass;
-// for log: case N steps vector_copy_ms log_copy_ms, medians of STEPS copies)
+// for log: case N steps vector_copy_ms log_copy_ms, medians of STEPS copies; for snapshot: case
+// N triggers snapshot_bytes copy_ms, the median of 7 copies)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -176,12 +180,37 @@ int trigger_log(int n, long copies) {
   return 0;
 }
 
+// The median time of 7 copies of a Simulation.
+double median_copy_ms(const engine::Simulation& sim) {
+  std::vector<double> ms;
+  for (int c = 0; c < 7; ++c) {
+    const auto start = std::chrono::steady_clock::now();
+    const engine::Simulation copy = sim;  // NOLINT(performance-unnecessary-copy-initialization)
+    volatile std::size_t sink = copy.triggers().size();  // keeps the copy
+    (void)sink;
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+// Grains that cannot rest (60 degrees, no cohesion) and stop at once (a threshold above any
+// speed they reach in a step): every step logs about one trigger per grain.
+engine::Simulation make_retriggering(int n, int threads) {
+  engine::Params p = square_grid(n, 2);
+  p.cohesion = p.cohesion_noise = 0;
+  p.slope_angle = 60;
+  p.velocity_threshold = 1e3;
+  p.threads = threads;
+  return engine::Simulation(p);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 4 && argc != 5) {
     std::fprintf(stderr,
-                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream|log N STEPS "
+                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream|log|snapshot N STEPS "
                  "[THREADS]\n",
                  argv[0]);
     return 2;
@@ -195,14 +224,22 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::string> cases = {"sliding", "sim1", "sim1_paper", "quiet",
-                                           "quiet_paper", "gas", "stream", "log"};
+                                           "quiet_paper", "gas", "stream", "log",
+                                           "snapshot"};
   if (n < 1 || steps < 1 || std::find(cases.begin(), cases.end(), which) == cases.end()) {
     std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|sim1_paper|quiet|quiet_paper|"
-                         "gas|stream|log, N >= 1, STEPS >= 1)\n");
+                         "gas|stream|log|snapshot, N >= 1, STEPS >= 1)\n");
     return 2;
   }
   if (which == "stream") return stream(n, steps);
   if (which == "log") return trigger_log(n, steps);
+  if (which == "snapshot") {
+    engine::Simulation sim = make_retriggering(n, threads);
+    while (static_cast<long>(sim.triggers().size()) < steps) sim.step();
+    std::printf("snapshot %d %zu %zu %.1f\n", n, sim.triggers().size(), sim.snapshot_bytes(),
+                median_copy_ms(sim));
+    return 0;
+  }
   const long before = resident_kib();
   engine::Simulation sim = which == "sliding"       ? make_sliding(n, threads)
                            : which == "sim1"        ? make_sim1(n, threads)
