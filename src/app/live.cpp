@@ -64,6 +64,10 @@ constexpr int kWatchSpeedIndex = [] {
 constexpr double kRingInterval = 25;  // [time]
 constexpr std::size_t kRingSize = 32;
 constexpr std::size_t kRingBytes = std::size_t{512} << 20;
+// An avalanche's start adds one only when the ring's copies keep to 1/kRingCopyShare of the wall
+// time since the last: a copy of a 500 x 500 slope takes about 50 ms and its small avalanches
+// can start every 100 ms. A rewind to an avalanche replays from an earlier one then.
+constexpr int kRingCopyShare = 20;
 constexpr auto kQuietRewind = std::chrono::seconds(1);  // a shorter replay shows no progress
 
 // "paused" and "running" while the run is on, else its status ("script error" ...).
@@ -275,7 +279,8 @@ class LiveLoop {
       if (runner_->status() == RunStatus::kRunning) {
         const bool event_started = runner_->simulation().events().size() > events_before;
         if (event_started) event_steps_.push_back(o.step);  // the step its first trigger came in
-        if (event_started || o.dynamics_time >= next_ring_time_) remember(runner_->snapshot());
+        const bool copy_affordable = Clock::now() - last_ring_copy_end_ >= kRingCopyShare * last_ring_copy_;
+        if ((event_started && copy_affordable) || o.dynamics_time >= next_ring_time_) remember_now();
       }
       if (ui_.follow >= 0) {
         const auto& p = runner_->simulation().particles();
@@ -625,6 +630,15 @@ class LiveLoop {
     };
   }
 
+  // Takes a snapshot of the run for the ring, timing the copy (kRingCopyShare).
+  void remember_now() {
+    const auto start = Clock::now();
+    RunSnapshot snapshot = runner_->snapshot();
+    last_ring_copy_end_ = Clock::now();
+    last_ring_copy_ = last_ring_copy_end_ - start;
+    remember(std::move(snapshot));
+  }
+
   // Keeps a snapshot in the ring, dropping the oldest beyond the ring's bounds.
   void remember(RunSnapshot snapshot) {
     next_ring_time_ = snapshot.dynamics_time + kRingInterval;
@@ -904,6 +918,8 @@ class LiveLoop {
   double rain_before_off_ = 0;
   std::deque<RunSnapshot> ring_;       // the automatic snapshots, oldest first
   double next_ring_time_ = 0;          // [time] dynamics clock of the next ring snapshot
+  Clock::duration last_ring_copy_{};   // what taking the last ring snapshot took
+  Clock::time_point last_ring_copy_end_{};
   std::vector<std::int64_t> event_steps_;  // the step in which each event seen so far started
   std::string rewinding_;              // the header's state while a rewind or a fork replays
   std::optional<LaneB> lane_b_;
