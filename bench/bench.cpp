@@ -6,6 +6,9 @@
 //                          particle, the footprint of the gas at N),
 //                          log (a copy of a trigger log of N records, as a snapshot takes it,
 //                          against a copy of the vector of them),
+//                          band (4 sqrt(N) grains, a band across the slope, set sliding at
+//                          the start on a slope that holds the others: a small avalanche that
+//                          never ends, on the movers' neighbourhood path),
 //                          snapshot (a copy of the engine of N grains once STEPS triggers are
 //                          logged: grains on a 60 degree slope without cohesion that stop at
 //                          once and trigger again)
@@ -194,6 +197,23 @@ double median_copy_ms(const engine::Simulation& sim) {
   return ms[ms.size() / 2];
 }
 
+// A small avalanche that does not end: the 60 degree slope's grains are held by cohesion but
+// for a band of four columns across it (8 long at the grid's x spacing of 2) at 0.4 of its
+// length, set sliding at the start, which never stops (no velocity threshold) and presses on
+// the grains below.
+engine::Simulation make_band(int n, int threads) {
+  engine::Params p = square_grid(n, 2);
+  p.slope_angle = 60;
+  p.cohesion = 1e6;
+  p.velocity_threshold = 0;
+  p.threads = threads;
+  engine::Particles start = engine::Simulation(p).particles();
+  const double from = 0.4 * p.slope_length;
+  for (int i = 0; i < start.size(); ++i)
+    if (start.x[i] >= from && start.x[i] < from + 8) start.status[i] = engine::ParticleStatus::kMoving;
+  return engine::Simulation(p, start);
+}
+
 // Grains that cannot rest (60 degrees, no cohesion) and stop at once (a threshold above any
 // speed they reach in a step): every step logs about one trigger per grain.
 engine::Simulation make_retriggering(int n, int threads) {
@@ -210,7 +230,7 @@ engine::Simulation make_retriggering(int n, int threads) {
 int main(int argc, char** argv) {
   if (argc != 4 && argc != 5) {
     std::fprintf(stderr,
-                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|stream|log|snapshot N STEPS "
+                 "usage: %s sliding|sim1|sim1_paper|quiet|quiet_paper|gas|band|stream|log|snapshot N STEPS "
                  "[THREADS]\n",
                  argv[0]);
     return 2;
@@ -225,10 +245,10 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> cases = {"sliding", "sim1", "sim1_paper", "quiet",
                                            "quiet_paper", "gas", "stream", "log",
-                                           "snapshot"};
+                                           "snapshot", "band"};
   if (n < 1 || steps < 1 || std::find(cases.begin(), cases.end(), which) == cases.end()) {
     std::fprintf(stderr, "bench: bad arguments (case sliding|sim1|sim1_paper|quiet|quiet_paper|"
-                         "gas|stream|log|snapshot, N >= 1, STEPS >= 1)\n");
+                         "gas|band|stream|log|snapshot, N >= 1, STEPS >= 1)\n");
     return 2;
   }
   if (which == "stream") return stream(n, steps);
@@ -246,6 +266,7 @@ int main(int argc, char** argv) {
                            : which == "sim1_paper"  ? make_sim1_paper(n, threads)
                            : which == "quiet"       ? make_quiet(n, engine::kDefaultReading, threads)
                            : which == "quiet_paper" ? make_quiet(n, "paper", threads)
+                           : which == "band"        ? make_band(n, threads)
                                                     : make_gas(n, threads);
   sim.step();  // first step allocates the scratch buffers
   const long after = resident_kib();

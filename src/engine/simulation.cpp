@@ -15,6 +15,7 @@
 #include "engine/boundaries.hpp"
 #include "engine/hydrology.hpp"
 #include "engine/motion.hpp"
+#include "engine/pair_kernels.hpp"
 #include "engine/trigger.hpp"
 
 namespace rainslide::engine {
@@ -268,11 +269,20 @@ void Simulation::rebuild_forces() {
   forces_valid_ = true;
 }
 
-// Forces at the current positions, Eqs. 6-7, for pairs that involve a moving particle.
+// Forces at the current positions, Eqs. 6-7, for pairs that involve a moving particle: mover
+// by mover in ascending id, each pair once (with a resting neighbour, or the other mover when
+// it has the higher id), its force added to the neighbour as it is met and to the mover after
+// its last pair. The rest forces' perturbed list takes the resting neighbours in that order.
 void Simulation::compute_forces_sparse() {
   ensure_grid();
   rest_.restore(particles_);
   for (int i : movers_) particles_.fx[i] = particles_.fy[i] = 0;
+  // The kernel inlined, with the constants PairPotential::force_over_r has (the same bits).
+  detail::with_kernel(potential_, [&](const auto& kernel) { sparse_forces(kernel); });
+}
+
+template <class Kernel>
+void Simulation::sparse_forces(const Kernel& kernel) {
   for (int i : movers_) {
     Real fx = 0, fy = 0;
     grid_.for_each_neighbour(i, particles_.x[i], particles_.y[i], particles_.x, particles_.y,
@@ -280,7 +290,7 @@ void Simulation::compute_forces_sparse() {
                                const bool resting = particles_.status[j] == ParticleStatus::kResting;
                                if (!resting && j < i) return;  // that pair was done from j
                                closest2_ = std::min(closest2_, r2);
-                               const Real f = potential_.force_over_r(r2);
+                               const Real f = kernel.force_over_r(r2);
                                fx -= f * dx;
                                fy -= f * dy;
                                particles_.fx[j] += f * dx;

@@ -179,6 +179,8 @@ class Simulation {
   // fetch (everyone moves: cells_.scatter_forces of each block of ids in its task).
   bool compute_forces();
   void compute_forces_sparse();
+  template <class Kernel>
+  void sparse_forces(const Kernel& kernel);
   void update_status();
   [[nodiscard]] Real static_resistance(int i) const;
   [[nodiscard]] Real infinite_slope_factor_of_safety(int i, Real saturation) const;

@@ -177,3 +177,35 @@ TEST_CASE("an avalanche of more than one block of movers runs out on 1, 2, 3 and
     require_same_run(one, many);
   }
 }
+
+TEST_CASE("a small avalanche on a large slope (the movers' neighbourhood path) runs on 1, 2, "
+          "3 and 4 threads to the same bits",
+          "[engine][threads]") {
+  // 100 x 100 grains that cohesion holds, but for a band across the slope set sliding at the
+  // start: about 1 000 movers, fewer than 1/8 of the grains, so the forces take the movers'
+  // neighbourhoods (compute_forces_sparse) while the passes over the movers have workers.
+  const auto slope = [](int threads) {
+    engine::Params p = test::active_slope(100, 150);
+    p.slope_angle = 60;
+    p.cohesion = 1e6;  // no grain outside the band can trigger
+    p.threads = threads;
+    engine::Particles start = engine::Simulation(p).particles();
+    for (int i = 0; i < start.size(); ++i)
+      if (start.x[i] >= 40 && start.x[i] < 50) start.status[i] = engine::ParticleStatus::kMoving;
+    return engine::Simulation(p, start);
+  };
+  engine::Simulation one = slope(1);
+  int sparse_steps = 0;
+  for (int s = 0; s < 300; ++s) {
+    one.step();
+    const int moving = one.observables().moving;
+    sparse_steps += moving >= 512 && moving * 8 < one.observables().on_slope ? 1 : 0;
+  }
+  REQUIRE(sparse_steps > 50);
+  for (int threads = 2; threads <= 4; ++threads) {
+    INFO("threads " << threads);
+    engine::Simulation many = slope(threads);
+    for (int s = 0; s < 300; ++s) many.step();
+    require_same_run(one, many);
+  }
+}
