@@ -72,6 +72,17 @@ void require_same_run(const engine::Simulation& a, const engine::Simulation& b) 
     CHECK(a.triggers()[k].particle == b.triggers()[k].particle);
 }
 
+// make(threads) stepped `steps` times on 2, 3 and 4 threads against `one`, make(1) so stepped.
+template <class Make>
+void require_same_on_more_threads(const engine::Simulation& one, Make&& make, int steps) {
+  for (int threads = 2; threads <= 4; ++threads) {
+    INFO("threads " << threads);
+    engine::Simulation many = make(threads);
+    for (int s = 0; s < steps; ++s) many.step();
+    require_same_run(one, many);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("the pool runs every task exactly once, whatever the threads and task counts",
@@ -138,12 +149,7 @@ TEST_CASE("an avalanche on an open slope runs on 1, 2, 3 and 4 threads to the sa
   for (int s = 0; s < 2000; ++s) one.step();
   REQUIRE(one.events().size() > 0);  // the case is about threads during avalanches
   REQUIRE(one.observables().left > 0);
-  for (int threads = 2; threads <= 4; ++threads) {
-    INFO("threads " << threads);
-    engine::Simulation many = avalanche(threads);
-    for (int s = 0; s < 2000; ++s) many.step();
-    require_same_run(one, many);
-  }
+  require_same_on_more_threads(one, avalanche, 2000);
 }
 
 TEST_CASE("an avalanche of more than one block of movers runs out on 1, 2, 3 and 4 threads to "
@@ -170,12 +176,7 @@ TEST_CASE("an avalanche of more than one block of movers runs out on 1, 2, 3 and
   }
   REQUIRE(most_moving > engine::kMoverBlock);
   REQUIRE(left_while_many > 0);
-  for (int threads = 2; threads <= 4; ++threads) {
-    INFO("threads " << threads);
-    engine::Simulation many = slope(threads);
-    for (int s = 0; s < 400; ++s) many.step();
-    require_same_run(one, many);
-  }
+  require_same_on_more_threads(one, slope, 400);
 }
 
 TEST_CASE("a small avalanche on a large slope (the movers' neighbourhood path) runs on 1, 2, "
@@ -183,7 +184,7 @@ TEST_CASE("a small avalanche on a large slope (the movers' neighbourhood path) r
           "[engine][threads]") {
   // 100 x 100 grains that cohesion holds, but for a band across the slope set sliding at the
   // start: about 1 000 movers, fewer than 1/8 of the grains, so the forces take the movers'
-  // neighbourhoods (compute_forces_sparse) while the passes over the movers have workers.
+  // neighbourhoods (compute_forces_sparse) while the step has workers (N > kMoverBlock).
   const auto slope = [](int threads) {
     engine::Params p = test::active_slope(100, 150);
     p.slope_angle = 60;
@@ -199,13 +200,8 @@ TEST_CASE("a small avalanche on a large slope (the movers' neighbourhood path) r
   for (int s = 0; s < 300; ++s) {
     one.step();
     const int moving = one.observables().moving;
-    sparse_steps += moving >= 512 && moving * 8 < one.observables().on_slope ? 1 : 0;
+    sparse_steps += moving > 0 && moving * 8 < one.observables().on_slope ? 1 : 0;
   }
   REQUIRE(sparse_steps > 50);
-  for (int threads = 2; threads <= 4; ++threads) {
-    INFO("threads " << threads);
-    engine::Simulation many = slope(threads);
-    for (int s = 0; s < 300; ++s) many.step();
-    require_same_run(one, many);
-  }
+  require_same_on_more_threads(one, slope, 300);
 }
