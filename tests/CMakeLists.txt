@@ -38,8 +38,8 @@ endif()
 add_test(NAME "app: 1-4 threads give the same bytes; Sim 1's golden hash"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/threads.sh" $<TARGET_FILE:rainslide>
                  ${rainslide_threads_args})
-add_test(NAME "bench: a snapshot's bytes do not grow with the trigger log"
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/bench_snapshot.sh" $<TARGET_FILE:bench>)
+add_test(NAME "bench: docs/performance.md's log, snapshot and band cases"
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/bench_docs.sh" $<TARGET_FILE:bench>)
 add_test(NAME "app: sessions and snapshot files" COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/resume.sh" $<TARGET_FILE:rainslide>)
 add_test(NAME "app: animate and --vtk (GIF blocks, VTK via Python's xml.etree)"
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/app/animate.sh" $<TARGET_FILE:rainslide>)

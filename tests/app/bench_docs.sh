@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# docs/performance.md, "Snapshots and rewind": a copy of the engine does not grow with the
-# trigger log past the chunk being filled (engine/trigger_log.hpp), and the log's copy holds
-# what the vector of its records holds. Bytes, not times: times go to the figures only.
-# Usage: bench_snapshot.sh BENCH
+# The bench cases docs/performance.md quotes, and what its text says of them (counts and bytes,
+# not times: times go to the figures only).
+# 1. "Snapshots and rewind": a copy of the engine does not grow with the trigger log past the
+#    chunk being filled (engine/trigger_log.hpp); bench log prints both copies.
+# 2. "Sim 1 on 500 x 500": bench band is a small avalanche that never stops, on the sparse path.
+# Usage: bench_docs.sh BENCH
 set -u
 bench=$1
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -23,5 +25,10 @@ check "a copy grew by $grown bytes, at most one chunk ($chunk) and the pointers"
 log=$("$bench" log 100000 3) || fail "bench log 100000 3 exited $?"
 check "bench log prints both copies' times ($log)" -- \
   awk '{ exit !($1 == "log" && $2 == 100000 && $4 > 0 && $5 >= 0) }' <<<"$log"
+# bench band N STEPS: "band N steps seconds rate substeps bytes threads"; 2 000 movers of
+# 250 000, fewer than 1/8: motion in every step, on the movers' neighbourhood path.
+band=$("$bench" band 250000 50 1) || fail "bench band 250000 50 exited $?"
+check "bench band moves in every one of its 50 steps ($band)" -- \
+  awk '{ exit !($1 == "band" && $3 == 50 && $6 >= 50) }' <<<"$band"
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
