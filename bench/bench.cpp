@@ -157,6 +157,20 @@ int stream(int n, long steps) {
   return 0;
 }
 
+// The median time of `copies` copies of source [ms].
+template <class T>
+double median_copy_ms(const T& source, long copies) {
+  std::vector<double> ms;
+  for (long c = 0; c < copies; ++c) {
+    const auto start = std::chrono::steady_clock::now();
+    const T copy = source;  // NOLINT(performance-unnecessary-copy-initialization)
+    asm volatile("" : : "g"(&copy) : "memory");  // the copy is made and kept
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
 // Copies of a trigger log of n records and of a vector of the same, the median of each.
 int trigger_log(int n, long copies) {
   engine::TriggerLog log;
@@ -166,35 +180,9 @@ int trigger_log(int n, long copies) {
     log.push_back(r);
     vector.push_back(r);
   }
-  const auto median_ms = [&](const auto& source) {
-    std::vector<double> ms;
-    for (long c = 0; c < copies; ++c) {
-      const auto start = std::chrono::steady_clock::now();
-      const auto copy = source;
-      volatile std::size_t sink = copy.size();  // keeps the copy
-      (void)sink;
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    }
-    std::sort(ms.begin(), ms.end());
-    return ms[ms.size() / 2];
-  };
-  const double vector_ms = median_ms(vector), log_ms = median_ms(log);
+  const double vector_ms = median_copy_ms(vector, copies), log_ms = median_copy_ms(log, copies);
   std::printf("log %d %ld %.3f %.4f\n", n, copies, vector_ms, log_ms);
   return 0;
-}
-
-// The median time of 7 copies of a Simulation.
-double median_copy_ms(const engine::Simulation& sim) {
-  std::vector<double> ms;
-  for (int c = 0; c < 7; ++c) {
-    const auto start = std::chrono::steady_clock::now();
-    const engine::Simulation copy = sim;  // NOLINT(performance-unnecessary-copy-initialization)
-    volatile std::size_t sink = copy.triggers().size();  // keeps the copy
-    (void)sink;
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
 }
 
 // A small avalanche that does not end: the 60 degree slope's grains are held by cohesion but
@@ -257,7 +245,7 @@ int main(int argc, char** argv) {
     engine::Simulation sim = make_retriggering(n, threads);
     while (static_cast<long>(sim.triggers().size()) < steps) sim.step();
     std::printf("snapshot %d %zu %zu %.1f\n", n, sim.triggers().size(), sim.snapshot_bytes(),
-                median_copy_ms(sim));
+                median_copy_ms(sim, 7));
     return 0;
   }
   const long before = resident_kib();
