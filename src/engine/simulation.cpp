@@ -31,6 +31,8 @@ std::size_t Simulation::snapshot_bytes() const {
                        changed_, look_) +
          heap_bytes_of(walls_, drain_level_, held_, asset_, hit_event_, hit_asset_,
                        slope_blocks_, slope_block_stale_) +
+         heap_bytes_of(slope_factor_, slope_saturation_, slope_fs_, slope_block_kept_,
+                       slope_particle_stale_) +
          interventions_heap_bytes(interventions_);
 }
 namespace {
@@ -377,7 +379,8 @@ Real Simulation::infinite_slope_factor_of_safety(int i, Real saturation) const {
 
 // In blocks of kMoverBlock particles on the step's threads, the blocks' sums added in order:
 // the same bits for any number of threads, and for one block those of a plain loop. Only the
-// blocks marked since the last call are summed again (slope_blocks_).
+// blocks marked since the last call are summed again (slope_blocks_), and in those only the
+// marked particles computed again when the block's values are kept (slope_factor_ ...).
 const SlopeState& Simulation::slope_state() const {
   if (slope_state_valid_) return slope_state_;
   const int n = particles_.size();
@@ -386,33 +389,81 @@ const SlopeState& Simulation::slope_state() const {
   if (blocks.size() != block_count) slope_blocks_stale_ = true;
   blocks.resize(block_count);
   slope_block_stale_.resize(block_count);
+  slope_block_kept_.resize(block_count);
+  slope_particle_stale_.resize(static_cast<std::size_t>(n));
+  if (slope_factor_.size() != n) {
+    slope_factor_.resize(n);
+    slope_saturation_.resize(n);
+    slope_fs_.resize(n);
+  }
+  const bool every_block = slope_blocks_stale_;
   std::vector<int> stale;
   for (std::size_t k = 0; k < block_count; ++k)
-    if (slope_blocks_stale_ || slope_block_stale_[k] != 0) stale.push_back(static_cast<int>(k));
+    if (every_block || slope_block_stale_[k] != 0) stale.push_back(static_cast<int>(k));
   const RealArray& r_u = particles_.pore_pressure_ratio;
+  // One particle's terms added to its block's sums, in id order.
+  const auto add = [](SlopeBlock& b, int i, Real pressure, bool sloped, Real factor,
+                      Real saturation, Real fs) __attribute__((always_inline)) {
+    ++b.on_slope;
+    b.factor_sum += factor;
+    b.saturation_sum += saturation;
+    b.pressure_sum += pressure;
+    b.max_pressure = std::max(b.max_pressure, pressure);
+    if (!sloped) return;  // the flat runout, where nothing drives
+    ++b.sloped;
+    b.fs_sum += fs;
+    b.below_one += fs < 1;
+    if (fs < b.fs_min) {
+      b.fs_min = fs;
+      b.weakest = i;
+    }
+  };
   const auto sum_block = [&](int task) {
-    const int k = stale[static_cast<std::size_t>(task)];
-    const int from = k * kMoverBlock, to = std::min(n, from + kMoverBlock);
+    const auto k = static_cast<std::size_t>(stale[static_cast<std::size_t>(task)]);
+    const int from = static_cast<int>(k) * kMoverBlock, to = std::min(n, from + kMoverBlock);
+    const ParticleStatus* status = particles_.status.data();
+    const Real* pressure = r_u.data();
+    const Real* g_sin = g_sin_.data();
+    Real* kept_factor = slope_factor_.data();
+    Real* kept_saturation = slope_saturation_.data();
+    Real* kept_fs = slope_fs_.data();
+    std::uint8_t* marked = slope_particle_stale_.data();
+    // Particle i's terms, as a new pass computes them.
+    const auto terms = [&](int i, Real& factor, Real& saturation, Real& fs) {
+      factor = factor_[i] * strength_.effective_fraction(pressure[i]);
+      saturation = saturation_at(i);
+      fs = g_sin[i] > 0 ? infinite_slope_factor_of_safety(i, saturation) : 0;
+    };
+    // Keep the terms when only some blocks are summed: the next calls will likely sum this one
+    // again for a few of its particles.
+    const bool keep = !every_block;
     SlopeBlock b;
-    for (int i = from; i < to; ++i) {
-      if (particles_.status[i] == ParticleStatus::kLeft) continue;
-      ++b.on_slope;
-      const Real saturation = saturation_at(i);
-      b.factor_sum += factor_[i] * strength_.effective_fraction(r_u[i]);
-      b.saturation_sum += saturation;
-      b.pressure_sum += r_u[i];
-      b.max_pressure = std::max(b.max_pressure, r_u[i]);
-      if (!(g_sin_[i] > 0)) continue;  // flat runout: nothing drives
-      const Real fs = infinite_slope_factor_of_safety(i, saturation);
-      ++b.sloped;
-      b.fs_sum += fs;
-      b.below_one += fs < 1;
-      if (fs < b.fs_min) {
-        b.fs_min = fs;
-        b.weakest = i;
+    if (keep && slope_block_kept_[k] != 0) {
+      for (int i = from; i < to; ++i)
+        if (marked[i] != 0 && status[i] != ParticleStatus::kLeft)
+          terms(i, kept_factor[i], kept_saturation[i], kept_fs[i]);
+      // A loop without calls or stores, so the sums stay in registers.
+      SlopeBlock sums;
+      for (int i = from; i < to; ++i)
+        if (status[i] != ParticleStatus::kLeft)
+          add(sums, i, pressure[i], g_sin[i] > 0, kept_factor[i], kept_saturation[i], kept_fs[i]);
+      b = sums;
+    } else {
+      for (int i = from; i < to; ++i) {
+        if (status[i] == ParticleStatus::kLeft) continue;
+        Real factor = 0, saturation = 0, fs = 0;
+        terms(i, factor, saturation, fs);
+        if (keep) {
+          kept_factor[i] = factor;
+          kept_saturation[i] = saturation;
+          kept_fs[i] = fs;
+        }
+        add(b, i, pressure[i], g_sin[i] > 0, factor, saturation, fs);
       }
     }
-    blocks[static_cast<std::size_t>(k)] = b;
+    std::fill(marked + from, marked + to, std::uint8_t{0});
+    slope_block_kept_[k] = keep ? 1 : 0;
+    blocks[k] = b;
   };
   const int tasks = static_cast<int>(stale.size());
   if (workers_ && tasks > 1) workers_->run(tasks, sum_block);

@@ -272,11 +272,23 @@ class Simulation {
   mutable std::vector<SlopeBlock> slope_blocks_;
   mutable std::vector<std::uint8_t> slope_block_stale_;  // 1: sum that block again
   mutable bool slope_blocks_stale_ = true;               // sum every block again
+  // What each particle adds to those sums (its friction factor under effective stress, its
+  // saturation, its infinite-slope FS), kept for the blocks marked 1 in slope_block_kept_: a
+  // stale block computes again only its particles marked in slope_particle_stale_ (those whose
+  // look-up changed or that left) and adds the kept values of the others, in the same order,
+  // so its sums are the bits of a new pass. A pass over every block keeps none (the quiet
+  // steps would only pay for the stores).
+  mutable RealArray slope_factor_, slope_saturation_, slope_fs_;
+  mutable std::vector<std::uint8_t> slope_block_kept_;
+  mutable std::vector<std::uint8_t> slope_particle_stale_;
   void slope_changed_at(int i) {
     // Atomic: the looks of several blocks of movers may mark one block at once.
-    if (!slope_blocks_stale_)
+    if (!slope_blocks_stale_) {
       std::atomic_ref(slope_block_stale_[static_cast<std::size_t>(i / kMoverBlock)])
           .store(1, std::memory_order_relaxed);
+      std::atomic_ref(slope_particle_stale_[static_cast<std::size_t>(i)])
+          .store(1, std::memory_order_relaxed);
+    }
   }
   void slope_changed() { slope_blocks_stale_ = true; }
 };
